@@ -1,0 +1,1 @@
+"""Grasp type to robot-hand posture and approach, and the object catalog they use."""

@@ -1,0 +1,59 @@
+"""The ``lfo`` command line. Sub-command modules import their heavy dependencies lazily."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from lfo import __version__
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from lfo.cli import affordance, demo, text
+
+    parser = argparse.ArgumentParser(
+        prog="lfo",
+        description="Turn robot-teaching demonstrations (first-person grasp image + verbal instruction) "
+        "into robot grasp skills.",
+        epilog="Exit codes: 0 ok, 2 bad input or usage, 3 not found. Add --json to a command for machine output.",
+    )
+    parser.add_argument("--version", action="version", version=f"lfo {__version__}")
+    parser.add_argument(
+        "--taxonomy",
+        metavar="FILE",
+        help="YAML file declaring further grasp types (same format as the shipped taxonomy; "
+        "also read from $LFO_TAXONOMY)",
+    )
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for module in (demo, text, affordance):
+        module.register(commands)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    from lfo.errors import LfoError
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.taxonomy:
+        os.environ["LFO_TAXONOMY"] = args.taxonomy
+    try:
+        return int(args.run(args) or 0)
+    except LfoError as err:
+        print(f"lfo: error: {err}", file=sys.stderr)
+        return err.exit_code
+    except KeyboardInterrupt:
+        print("lfo: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+    except Exception as err:  # a bug in lfo, not the user's fault: say so in one line
+        if os.environ.get("LFO_DEBUG"):
+            raise
+        print(f"lfo: internal error: {type(err).__name__}: {err} (set LFO_DEBUG=1 for a traceback)", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,47 @@
+"""Reading the YAML data files lfo ships and users edit."""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from lfo.errors import InputError, NotFoundError
+
+
+def load_yaml_file(path: str | Path) -> Any:
+    """Parse a user YAML file; missing, unreadable or malformed files raise a one-line error."""
+    path = Path(path)
+    if not path.exists():
+        raise NotFoundError(f"{path}: file does not exist")
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory, expected a YAML file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except PermissionError:
+        raise InputError(f"{path}: no permission to read") from None
+    except UnicodeDecodeError as err:
+        raise InputError(f"{path}: not UTF-8 text (byte {err.start})") from None
+    return parse_yaml(text, str(path))
+
+
+def parse_yaml(text: str, source: str) -> Any:
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
+        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+        raise InputError(f"{source}: not valid YAML{where}: {problem}") from None
+
+
+def load_package_yaml(package: str, name: str) -> Any:
+    """Load a YAML file shipped inside ``package``'s ``data/`` folder."""
+    text = resources.files(package).joinpath("data", name).read_text(encoding="utf-8")
+    return parse_yaml(text, f"{package}/data/{name}")
+
+
+def dump_yaml(data: Any) -> str:
+    return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, default_flow_style=False)

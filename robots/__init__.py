@@ -1,0 +1,1 @@
+"""Robot models and inverse kinematics for the sample manipulators."""

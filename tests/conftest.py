@@ -4,8 +4,21 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+from lfo.errors import LfoError
+from lfo.synth.gl import select_backend
 
 LFO = Path(sys.executable).with_name("lfo")
+
+# The normal suite draws the same examples on every run; a fuzz run can pick another profile.
+settings.register_profile("suite", derandomize=True, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "suite"))
+
+try:  # MuJoCo reads MUJOCO_GL when first imported: choose before any test imports it
+    select_backend()
+except LfoError:
+    pass  # the rendering tests then report the missing backend themselves
 
 
 @pytest.fixture(autouse=True)

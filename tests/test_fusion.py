@@ -49,7 +49,8 @@ def test_invariant_to_scaling_the_inputs(pi, po_seed, c1, c2):
 @settings(max_examples=200, deadline=None)
 @given(po=positive)
 def test_uniform_cnn_gives_the_affordance_argmax(po):
-    assert int(fuse(np.ones(G), po).argmax) == int(np.argmax(po))
+    chosen = int(fuse(np.ones(G), po).argmax)
+    assert po[chosen] >= po.max() * (1 - 1e-12)  # the argmax, up to ties within rounding
 
 
 @settings(max_examples=200, deadline=None)
@@ -58,8 +59,8 @@ def test_uniform_affordance_restricts_the_cnn_argmax_to_the_support(pi, po_seed)
     support = _support(po_seed)
     uniform = support / support.sum()
     chosen = int(fuse(pi, uniform).argmax)
-    masked = np.where(support > 0, pi, -1.0)
-    assert chosen == int(np.argmax(masked))
+    assert support[chosen] > 0
+    assert pi[chosen] >= pi[support > 0].max() * (1 - 1e-12)  # the CNN argmax on the support
 
 
 def test_batched_equals_row_by_row():

@@ -136,7 +136,11 @@ def run_fuse(args) -> int:
             )
         )
     print(f"object {args.object!r} -> {_describe_match(match)}; method {method}")
-    print(table(rows, ("grasp type", "p(g|i)", f"p(g|o) {args.kind}", "p(g)" if args.prior else "p(g) uniform", "p(g|i,o)")))
+    print(
+        table(
+            rows, ("grasp type", "p(g|i)", f"p(g|o) {args.kind}", "p(g)" if args.prior else "p(g) uniform", "p(g|i,o)")
+        )
+    )
     print(f"answer: {answer}" + (f"  [flags: {', '.join(flags)}]" if flags else ""))
     return 0
 

@@ -1,0 +1,20 @@
+# Which grip of an object each grasp type uses, in order of preference (first grip the
+# object has wins). Grip kinds are defined per object in objects.yaml.
+# Palm-opposition wraps hold the body or a handle; pad-opposition pinches hold handles,
+# edges and rims; sphere and disk grasps come from the top.
+format: lfo-grip-preferences
+version: 1
+grasp_types:
+  large_diameter: [body]
+  small_diameter: [handle, stem, neck, body]
+  medium_wrap: [body, handle]
+  adducted_thumb: [handle, neck, body]
+  prismatic_4_finger: [edge, rim, handle, body]
+  prismatic_3_finger: [stem, handle, edge, rim, body]
+  prismatic_2_finger: [handle, edge, rim, body]
+  power_disk: [top, body]
+  power_sphere: [body, top]
+  precision_sphere: [top, body]
+  tripod: [handle, edge, body]
+  extension_type: [rim, edge, top]
+  sphere_4_finger: [top, body]

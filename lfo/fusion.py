@@ -80,7 +80,8 @@ def fuse(p_image, p_object, prior=None) -> Fusion:
     if zero_prior.any():
         g = int(np.argwhere(zero_prior.reshape(-1, pg.size).any(axis=0))[0, 0])
         raise InputError(f"p(g): prior is zero for grasp type #{g}, where p(g|i) p(g|o) > 0")
-    score = np.where(np.isfinite(log_g), numerator - log_g, -np.inf)
+    with np.errstate(invalid="ignore"):  # -inf - -inf where the prior and the product are both zero
+        score = np.where(np.isfinite(log_g), numerator - log_g, -np.inf)
     best = score.max(axis=-1, keepdims=True)
     vanished = np.isneginf(best)
     with np.errstate(invalid="ignore"):

@@ -10,13 +10,14 @@ from lfo import __version__
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from lfo.cli import affordance, demo, synth, text
+    from lfo.cli import affordance, demo, experiment, recognition, robots, synth, text
 
     parser = argparse.ArgumentParser(
         prog="lfo",
         description="Turn robot-teaching demonstrations (first-person grasp image + verbal instruction) "
         "into robot grasp skills.",
-        epilog="Exit codes: 0 ok, 2 bad input or usage, 3 not found, 5 no offscreen OpenGL. "
+        epilog="Exit codes: 0 ok, 2 bad input or usage, 3 not found, 4 IK target not reached, "
+        "5 no offscreen OpenGL. "
         "Add --json to a command for machine output.",
     )
     parser.add_argument("--version", action="version", version=f"lfo {__version__}")
@@ -27,7 +28,7 @@ def build_parser() -> argparse.ArgumentParser:
         "also read from $LFO_TAXONOMY)",
     )
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for module in (demo, text, affordance, synth):
+    for module in (demo, text, affordance, synth, recognition, experiment, robots):
         module.register(commands)
     return parser
 

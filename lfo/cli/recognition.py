@@ -1,0 +1,182 @@
+"""``lfo train`` and ``lfo recognize``: the grasp-type CNN p(g|i) and its fusion with affordance."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+from lfo.cli.output import emit_json, table
+
+
+def register(commands) -> None:
+    from lfo.recognition.network import BACKBONES
+
+    p = commands.add_parser("train", help="train the grasp-type CNN on a labelled image set")
+    p.add_argument("dataset", help="manifest.csv (lfo synth) or a folder in the sample code's layout")
+    p.add_argument("-o", "--output", required=True, help="checkpoint file to write")
+    p.add_argument("--backbone", choices=BACKBONES, default="resnet18")
+    p.add_argument("--size", type=int, default=128, help="input size in pixels (default 128)")
+    p.add_argument("--epochs", type=int, default=30, help="at most this many epochs (default 30)")
+    p.add_argument(
+        "--patience", type=int, default=3, help="stop after this many epochs without a better valid accuracy"
+    )
+    p.add_argument("--batch", type=int, default=32)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--threads", type=int, default=os.cpu_count(), help="torch CPU threads")
+    p.add_argument("--weights", metavar="FILE", help="local backbone weights to start from (e.g. ImageNet)")
+    p.add_argument("--freeze-backbone", action="store_true", help="train only the head (the sample code's way)")
+    p.add_argument("--no-flip", action="store_true", help="no random horizontal reflection")
+    p.add_argument("--per-type", type=int, help="use at most N training images per grasp type")
+    p.add_argument("--half", action="store_true", help="store the weights in float16 (half the file size)")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(run=run_train)
+
+    p = commands.add_parser(
+        "recognize", help="grasp type of an image (or a folder), fused with the object's affordance"
+    )
+    p.add_argument("--image", required=True, help="image file, or a folder of images for batch inference")
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--object", metavar="NAME", help="object name")
+    group.add_argument("--instruction", metavar="TEXT", help="verbal instruction; the object is parsed from it")
+    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the shipped model)")
+    p.add_argument("--kind", choices=("varied", "uniform"), default="varied")
+    p.add_argument("--db", metavar="FILE", help="affordance database")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=run_recognize)
+
+
+def run_train(args) -> int:
+    from lfo.datasets import scan_dataset
+    from lfo.errors import InputError
+    from lfo.recognition.data import classes_of, per_type_subset, prior_of, train_valid
+    from lfo.recognition.train import TrainConfig, load_set, train
+    from lfo.taxonomy import default_taxonomy
+
+    if not 32 <= args.size <= 512:
+        raise InputError(f"--size must be in [32, 512] pixels, got {args.size}")
+    if args.epochs < 1 or args.batch < 1 or args.patience < 1 or not args.lr > 0:
+        raise InputError("--epochs, --batch and --patience must be at least 1 and --lr positive")
+    tax = default_taxonomy()
+    found = scan_dataset(args.dataset, tax)
+    train_items, valid_items = train_valid(found.items, seed=args.seed)
+    if args.per_type:
+        train_items = per_type_subset(train_items, args.per_type, seed=args.seed)
+    classes = classes_of(train_items, tax)
+    progress = not args.quiet
+    train_set = load_set(train_items, classes, args.size, progress, "load train")
+    valid_set = load_set(valid_items, classes, args.size, progress, "load valid")
+    for path, why in (train_set.skipped + valid_set.skipped)[:20]:
+        print(f"lfo: skipped {path}: {why}", file=sys.stderr)
+    config = TrainConfig(
+        backbone=args.backbone,
+        input_size=args.size,
+        epochs=args.epochs,
+        patience=args.patience,
+        batch_size=args.batch,
+        lr=args.lr,
+        seed=args.seed,
+        threads=args.threads,
+        freeze_backbone=args.freeze_backbone,
+        weights=args.weights,
+        flip=not args.no_flip,
+    )
+    recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), config, progress)
+    recognizer.metrics["dataset"] = str(args.dataset)
+    recognizer.metrics["skipped"] = len(train_set.skipped) + len(valid_set.skipped)
+    path = recognizer.save(args.output, half=args.half)
+    m = recognizer.metrics
+    print(
+        f"wrote {path}: {args.backbone} {args.size}px, {len(classes)} classes, {m['n_train']} train / "
+        f"{m['n_valid']} valid images, best valid accuracy {m['valid_accuracy']:.3f} at epoch {m['best_epoch']} "
+        f"of {m['epochs_run']}, {m['train_seconds']:.0f} s"
+    )
+    return 0
+
+
+def run_recognize(args) -> int:
+    from pathlib import Path
+
+    from lfo.affordance import resolve_db
+    from lfo.recognition.recognize import fuse_one
+    from lfo.recognition.recognizer import Recognizer
+
+    db = resolve_db(args.db)
+    recognizer = Recognizer.load(args.model)
+    object_name = args.object
+    if args.instruction:
+        from lfo.parsing import parse_instruction
+
+        object_name = parse_instruction(args.instruction, db).object
+    target = Path(args.image)
+    if target.is_dir():
+        return _recognize_folder(recognizer, target, db, object_name, args)
+    from lfo.recognition.images import load_image
+
+    image = load_image(target, recognizer.input_size)
+    result = fuse_one(recognizer, recognizer.probabilities(image)[0], db, object_name, args.kind, str(target))
+    if args.json:
+        emit_json(result.to_dict())
+        return 0
+    m = result.match
+    print(f"image {target} (model {recognizer.source})")
+    print(
+        f"object {object_name!r} -> "
+        + (f"{m.key} ({m.method}, score {m.score:.2f})" if m is not None and m.found else "no affordance: CNN only")
+    )
+    tax = db.taxonomy
+    rows = [
+        (
+            ("> " if g == result.grasp_type else "  ") + g,
+            result.p_image[g],
+            (result.affordance or {}).get(g, 0.0) if result.affordance is not None else "-",
+            result.posterior[g],
+        )
+        for g in tax.ids
+    ]
+    print(table(rows, ("grasp type", "p(g|i)", f"p(g|o) {args.kind}", "p(g|i,o)")))
+    print(
+        f"answer: {result.grasp_type} ({result.method})"
+        + (f"  [flags: {', '.join(result.flags)}]" if result.flags else "")
+    )
+    return 0
+
+
+def _recognize_folder(recognizer, folder, db, object_name, args) -> int:
+    import numpy as np
+    from tqdm import tqdm
+
+    from lfo.datasets import IMAGE_SUFFIXES
+    from lfo.errors import InputError, LfoError
+    from lfo.recognition.images import load_image
+    from lfo.recognition.recognize import fuse_one
+
+    files = sorted(p for p in folder.rglob("*") if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+    if not files:
+        raise InputError(f"{folder}: no JPEG or PNG images")
+    results, skipped = [], []
+    for start in tqdm(range(0, len(files), 32), desc="recognize", unit="batch", disable=args.json, dynamic_ncols=True):
+        batch, names = [], []
+        for path in files[start : start + 32]:
+            try:
+                batch.append(load_image(path, recognizer.input_size))
+                names.append(path)
+            except LfoError as err:
+                skipped.append({"image": str(path), "error": str(err)})
+        if batch:
+            probs = recognizer.probabilities(np.stack(batch))
+            results += [
+                fuse_one(recognizer, p, db, object_name, args.kind, str(n)) for p, n in zip(probs, names, strict=True)
+            ]
+    if args.json:
+        emit_json({"results": [r.to_dict() for r in results], "skipped": skipped})
+        return 0
+    print(
+        table(
+            ((r.image, r.grasp_type, max(r.posterior.values()), r.method) for r in results),
+            ("image", "grasp type", "p(g|i,o)", "method"),
+        )
+    )
+    for s in skipped:
+        print(f"lfo: skipped {s['image']}: {s['error']}", file=sys.stderr)
+    return 0

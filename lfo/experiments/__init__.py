@@ -1,0 +1,1 @@
+"""The paper's experiments on the synthetic sets: dataset size, five methods, heterogeneity, mimed."""

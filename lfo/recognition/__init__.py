@@ -1,0 +1,1 @@
+"""The image half of the pipeline: a torchvision CNN giving p(g|i) over grasp types."""

@@ -1,0 +1,44 @@
+"""torchvision backbones with a classification head over the grasp types."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from lfo.errors import InputError, NotFoundError
+
+BACKBONES = ("resnet18", "resnet50", "resnet101")
+IMAGENET_MEAN = (0.485, 0.456, 0.406)
+IMAGENET_STD = (0.229, 0.224, 0.225)
+
+
+def build_network(backbone: str, n_classes: int, *, weights: str | Path | None = None, freeze_backbone: bool = False):
+    """A ResNet with a fresh ``n_classes`` head.
+
+    ``weights`` is a local state-dict file for the backbone (for example ImageNet weights a
+    user has on disk); its classification layer is ignored. Nothing is downloaded.
+    With ``freeze_backbone`` only the head is trained (what the paper's sample code does).
+    """
+    import torch
+    import torchvision
+
+    if backbone not in BACKBONES:
+        raise InputError(f"unknown backbone {backbone!r} (choose from {', '.join(BACKBONES)})")
+    net = getattr(torchvision.models, backbone)(weights=None)
+    if weights is not None:
+        path = Path(weights)
+        if not path.is_file():
+            raise NotFoundError(f"backbone weights {path}: file does not exist")
+        try:
+            state = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as err:  # torch raises many kinds for a bad file
+            raise InputError(f"backbone weights {path}: not a torch state dict ({type(err).__name__})") from None
+        state = state.get("state_dict", state) if isinstance(state, dict) else state
+        state = {k: v for k, v in state.items() if not k.startswith("fc.")}
+        missing, unexpected = net.load_state_dict(state, strict=False)
+        if unexpected or [m for m in missing if not m.startswith("fc.")]:
+            raise InputError(f"backbone weights {path}: do not fit {backbone} ({len(unexpected)} unexpected keys)")
+    net.fc = torch.nn.Linear(net.fc.in_features, n_classes)
+    if freeze_backbone:
+        for name, param in net.named_parameters():
+            param.requires_grad = name.startswith("fc.")
+    return net

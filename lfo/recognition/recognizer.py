@@ -1,0 +1,168 @@
+"""A trained grasp-type CNN with everything needed to use it without guessing.
+
+Checkpoint (``torch.save`` of a dict, written atomically)::
+
+    format: "lfo-recognizer", version: 1
+    backbone: "resnet18" | "resnet50" | "resnet101"
+    classes: [canonical grasp ids, in output order]
+    input_size: pixels of the square input; mean/std: per-channel normalisation (RGB in [0, 1])
+    grasp_prior: {grasp id: p(g) of the training set}
+    recipe: {optimiser, lr, batch, epochs, patience, augmentation, seed, freeze_backbone, ...}
+    metrics: {valid_accuracy, epochs_run, train_seconds, n_train, n_valid, ...}
+    state_dict: weights (float16 when saved with half=True; loaded back as float32)
+"""
+
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lfo.atomic import write_atomic
+from lfo.errors import InputError, NotFoundError
+
+FORMAT = "lfo-recognizer"
+VERSION = 1
+DEFAULT_MODEL = "default.pt"
+
+
+@dataclass
+class Recognizer:
+    network: Any
+    classes: tuple[str, ...]
+    input_size: int
+    backbone: str
+    mean: tuple[float, float, float]
+    std: tuple[float, float, float]
+    grasp_prior: dict[str, float]
+    recipe: dict = field(default_factory=dict)
+    metrics: dict = field(default_factory=dict)
+    source: str = "<memory>"
+
+    def probabilities(self, images: np.ndarray, batch: int = 64) -> np.ndarray:
+        """p(g|i) for (N, H, W, 3) uint8 images of the input size: (N, C) in ``classes`` order."""
+        import torch
+
+        images = np.asarray(images)
+        if images.ndim == 3:
+            images = images[None]
+        if images.shape[1:] != (self.input_size, self.input_size, 3):
+            raise InputError(f"images must be {self.input_size}x{self.input_size} RGB, got {images.shape[1:]}")
+        self.network.eval()
+        out = []
+        with torch.inference_mode():
+            for start in range(0, len(images), batch):
+                x = self.normalise(torch.from_numpy(images[start : start + batch]))
+                out.append(torch.softmax(self.network(x), dim=1).numpy())
+        return np.concatenate(out).astype(np.float64)
+
+    def normalise(self, images_uint8):
+        """(N, H, W, 3) uint8 tensor -> (N, 3, H, W) float tensor, normalised, channels-last memory."""
+        import torch
+
+        x = images_uint8.permute(0, 3, 1, 2).float().div_(255.0)
+        mean = torch.tensor(self.mean).view(1, 3, 1, 1)
+        std = torch.tensor(self.std).view(1, 3, 1, 1)
+        return ((x - mean) / std).contiguous(memory_format=torch.channels_last)
+
+    def columns_in(self, taxonomy) -> np.ndarray:
+        """Index into ``taxonomy`` of each output class; a class the taxonomy lacks is an error."""
+        index = []
+        for gid in self.classes:
+            found = taxonomy.find(gid)
+            if found is None:
+                raise NotFoundError(
+                    f"model {self.source}: class {gid!r} is not a grasp type of the taxonomy "
+                    "(declare it with --taxonomy FILE)"
+                )
+            index.append(taxonomy.index(found))
+        return np.asarray(index)
+
+    def to_taxonomy(self, probs: np.ndarray, taxonomy) -> np.ndarray:
+        """(N, C) model output -> (N, G) over ``taxonomy``; types the model lacks get 0."""
+        out = np.zeros((probs.shape[0], len(taxonomy)))
+        out[:, self.columns_in(taxonomy)] = probs
+        return out
+
+    def prior_in(self, taxonomy) -> np.ndarray:
+        """The training set's p(g) over ``taxonomy`` (0 for types the model lacks)."""
+        out = np.zeros(len(taxonomy))
+        for gid, p in self.grasp_prior.items():
+            if taxonomy.find(gid) is not None:
+                out[taxonomy.index(gid)] = p
+        return out
+
+    def save(self, path: str | Path, *, half: bool = False) -> Path:
+        import torch
+
+        state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in self.network.state_dict().items()}
+        payload = {
+            "format": FORMAT,
+            "version": VERSION,
+            "backbone": self.backbone,
+            "classes": list(self.classes),
+            "input_size": self.input_size,
+            "mean": list(self.mean),
+            "std": list(self.std),
+            "grasp_prior": dict(self.grasp_prior),
+            "recipe": dict(self.recipe),
+            "metrics": dict(self.metrics),
+            "state_dict": state,
+        }
+        buffer = io.BytesIO()
+        torch.save(payload, buffer)
+        return write_atomic(path, buffer.getvalue())
+
+    @classmethod
+    def load(cls, path: str | Path | None = None) -> Recognizer:
+        """Load a checkpoint (default: the model shipped with lfo)."""
+        import torch
+
+        from lfo.recognition.network import build_network
+
+        if path is None:
+            source = resources.files("lfo").joinpath("models", DEFAULT_MODEL)
+            if not source.is_file():
+                raise NotFoundError("no default model is installed (train one with 'lfo train')")
+            data, name = source.read_bytes(), f"lfo/models/{DEFAULT_MODEL} (shipped default)"
+        else:
+            p = Path(path)
+            if not p.is_file():
+                raise (InputError if p.exists() else NotFoundError)(f"model {p}: not a file")
+            data, name = p.read_bytes(), str(p)
+        try:
+            payload = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
+        except Exception as err:  # a truncated or foreign file raises many kinds
+            raise InputError(f"model {name}: not an lfo checkpoint ({type(err).__name__})") from None
+        if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+            raise InputError(f"model {name}: not an lfo checkpoint (format {FORMAT!r} expected)")
+        if payload.get("version") != VERSION:
+            raise InputError(f"model {name}: checkpoint version {payload.get('version')!r}, this lfo reads {VERSION}")
+        missing = [k for k in ("backbone", "classes", "input_size", "mean", "std", "state_dict") if k not in payload]
+        if missing:
+            raise InputError(f"model {name}: checkpoint lacks {', '.join(missing)}")
+        network = build_network(payload["backbone"], len(payload["classes"]))
+        state = {k: v.float() if v.is_floating_point() else v for k, v in payload["state_dict"].items()}
+        try:
+            network.load_state_dict(state)
+        except RuntimeError:
+            raise InputError(
+                f"model {name}: weights do not fit a {payload['backbone']} with {len(payload['classes'])} classes"
+            ) from None
+        network = network.to(memory_format=torch.channels_last).eval()
+        return cls(
+            network=network,
+            classes=tuple(payload["classes"]),
+            input_size=int(payload["input_size"]),
+            backbone=payload["backbone"],
+            mean=tuple(payload["mean"]),
+            std=tuple(payload["std"]),
+            grasp_prior=dict(payload.get("grasp_prior", {})),
+            recipe=dict(payload.get("recipe", {})),
+            metrics=dict(payload.get("metrics", {})),
+            source=name,
+        )

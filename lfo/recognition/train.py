@@ -1,0 +1,231 @@
+"""Training the grasp-type CNN with the paper's recipe.
+
+Adam; random horizontal reflection and translation; a random hue/saturation/value shift
+of every training image every epoch; early stopping once validation accuracy has not
+improved for ``patience`` epochs, keeping the best weights. Deterministic for a seed and
+a thread count. Images are decoded once into memory (uint8), so epochs cost only the CNN.
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from lfo.errors import InputError
+from lfo.recognition.network import IMAGENET_MEAN, IMAGENET_STD, build_network
+from lfo.recognition.recognizer import Recognizer
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    backbone: str = "resnet18"
+    input_size: int = 128
+    epochs: int = 30
+    patience: int = 3
+    batch_size: int = 32
+    lr: float = 1e-3
+    seed: int = 0
+    threads: int | None = None
+    freeze_backbone: bool = False
+    weights: str | None = None
+    flip: bool = True
+    translate: float = 10 / 256  # fraction of the image size, as the sample code
+    hue: float = 0.05  # max shift, fraction of the hue circle
+    saturation: float = 0.3  # max relative change
+    value: float = 0.3  # max relative change
+
+
+@dataclass(frozen=True)
+class ImageSet:
+    """Decoded images (N, S, S, 3) uint8 with integer labels (N,) into ``classes``."""
+
+    images: np.ndarray
+    labels: np.ndarray
+    skipped: tuple[tuple[str, str], ...] = ()
+
+
+def load_set(items, classes: tuple[str, ...], size: int, progress: bool = True, label: str = "load") -> ImageSet:
+    """Decode labelled images; unreadable files are skipped and listed, never fatal."""
+    from tqdm import tqdm
+
+    from lfo.errors import LfoError
+    from lfo.recognition.images import load_image
+
+    index = {g: i for i, g in enumerate(classes)}
+    images, labels, skipped = [], [], []
+    for item in tqdm(items, desc=label, unit="img", disable=not progress, dynamic_ncols=True):
+        if item.grasp not in index:
+            skipped.append((str(item.path), f"grasp type {item.grasp} is not a class of the model"))
+            continue
+        try:
+            images.append(load_image(item.path, size))
+        except LfoError as err:
+            skipped.append((str(item.path), str(err)))
+            continue
+        labels.append(index[item.grasp])
+    if not images:
+        return ImageSet(np.zeros((0, size, size, 3), np.uint8), np.zeros(0, np.int64), tuple(skipped))
+    return ImageSet(np.stack(images), np.asarray(labels, np.int64), tuple(skipped))
+
+
+def _rgb_to_hsv(x):
+    import torch
+
+    r, g, b = x.unbind(1)
+    v, _ = x.max(1)
+    c = v - x.min(1).values
+    s = torch.where(v > 0, c / v.clamp_min(1e-8), torch.zeros_like(v))
+    cz = c.clamp_min(1e-8)
+    h = torch.where(v == r, ((g - b) / cz) % 6, torch.where(v == g, (b - r) / cz + 2, (r - g) / cz + 4))
+    h = torch.where(c > 0, h / 6, torch.zeros_like(h))
+    return torch.stack([h, s, v], 1)
+
+
+def _hsv_to_rgb(x):
+    import torch
+
+    h, s, v = x.unbind(1)
+    i = torch.floor(h * 6)
+    f = h * 6 - i
+    p, q, t = v * (1 - s), v * (1 - s * f), v * (1 - s * (1 - f))
+    i = i.long() % 6
+    choices = [torch.stack(c, 1) for c in ((v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v), (v, p, q))]
+    out = torch.zeros_like(x)
+    for k, rgb in enumerate(choices):
+        out = torch.where((i == k).unsqueeze(1), rgb, out)
+    return out
+
+
+def augment(x, config: TrainConfig, generator):
+    """Randomly reflect, translate and HSV-shift a float batch (N, 3, H, W) in [0, 1]."""
+    import torch
+    import torch.nn.functional as F
+
+    n = x.shape[0]
+    if config.flip:
+        flip = torch.rand(n, generator=generator) < 0.5
+        x = torch.where(flip.view(-1, 1, 1, 1), x.flip(-1), x)
+    if config.translate > 0:
+        shift = (torch.rand(n, 2, generator=generator) * 2 - 1) * config.translate * 2  # grid units span 2
+        theta = torch.zeros(n, 2, 3)
+        theta[:, 0, 0] = theta[:, 1, 1] = 1
+        theta[:, :, 2] = shift
+        grid = F.affine_grid(theta, list(x.shape), align_corners=False)
+        x = F.grid_sample(x, grid, mode="bilinear", padding_mode="border", align_corners=False)
+    if config.hue or config.saturation or config.value:
+        hsv = _rgb_to_hsv(x)
+        u = torch.rand(n, 3, generator=generator) * 2 - 1
+        hsv[:, 0] = (hsv[:, 0] + (u[:, 0] * config.hue).view(-1, 1, 1)) % 1.0
+        hsv[:, 1] = (hsv[:, 1] * (1 + u[:, 1] * config.saturation).view(-1, 1, 1)).clamp(0, 1)
+        hsv[:, 2] = (hsv[:, 2] * (1 + u[:, 2] * config.value).view(-1, 1, 1)).clamp(0, 1)
+        x = _hsv_to_rgb(hsv)
+    return x
+
+
+def accuracy(recognizer: Recognizer, data: ImageSet) -> float:
+    if len(data.labels) == 0:
+        return float("nan")
+    return float(np.mean(recognizer.probabilities(data.images).argmax(1) == data.labels))
+
+
+def train(
+    train_set: ImageSet,
+    valid_set: ImageSet,
+    classes: tuple[str, ...],
+    grasp_prior: dict[str, float],
+    config: TrainConfig,
+    progress: bool = True,
+) -> Recognizer:
+    """Train a recognizer; returns it with the best-validation weights and its metrics."""
+    import torch
+    from tqdm import tqdm
+
+    if len(train_set.labels) == 0:
+        raise InputError("no training images")
+    if len(set(train_set.labels.tolist())) < 2:
+        raise InputError("training needs images of at least two grasp types")
+    if config.threads:
+        torch.set_num_threads(config.threads)
+    torch.manual_seed(config.seed)
+    generator = torch.Generator().manual_seed(config.seed)
+    network = build_network(
+        config.backbone, len(classes), weights=config.weights, freeze_backbone=config.freeze_backbone
+    ).to(memory_format=torch.channels_last)
+    recognizer = Recognizer(
+        network, tuple(classes), config.input_size, config.backbone, IMAGENET_MEAN, IMAGENET_STD, dict(grasp_prior)
+    )
+    params = [p for p in network.parameters() if p.requires_grad]
+    optimiser = torch.optim.Adam(params, lr=config.lr)
+    images = torch.from_numpy(train_set.images)
+    labels = torch.from_numpy(train_set.labels)
+    mean = torch.tensor(IMAGENET_MEAN).view(1, 3, 1, 1)
+    std = torch.tensor(IMAGENET_STD).view(1, 3, 1, 1)
+    best_acc, best_state, best_epoch, stale, history = -1.0, None, 0, 0, []
+    start = time.perf_counter()
+    for epoch in range(1, config.epochs + 1):
+        network.train()
+        if config.freeze_backbone:  # keep the frozen backbone's batch statistics
+            for module in network.modules():
+                if isinstance(module, torch.nn.BatchNorm2d):
+                    module.eval()
+        order = torch.randperm(len(labels), generator=generator)
+        total_loss, correct, seen = 0.0, 0, 0
+        batches = range(0, len(order), config.batch_size)
+        bar = tqdm(
+            batches,
+            desc=f"epoch {epoch}/{config.epochs}",
+            unit="batch",
+            disable=not progress,
+            dynamic_ncols=True,
+            leave=False,
+        )
+        for b in bar:
+            idx = order[b : b + config.batch_size]
+            x = images[idx].permute(0, 3, 1, 2).float().div_(255.0)
+            x = augment(x, config, generator)
+            x = ((x - mean) / std).contiguous(memory_format=torch.channels_last)
+            y = labels[idx]
+            optimiser.zero_grad()
+            logits = network(x)
+            loss = torch.nn.functional.cross_entropy(logits, y)
+            loss.backward()
+            optimiser.step()
+            total_loss += float(loss.detach()) * len(y)
+            correct += int((logits.argmax(1) == y).sum())
+            seen += len(y)
+            bar.set_postfix(loss=f"{total_loss / seen:.3f}", acc=f"{correct / seen:.3f}")
+        bar.close()
+        valid_acc = accuracy(recognizer, valid_set)
+        history.append(
+            {"epoch": epoch, "loss": total_loss / seen, "train_accuracy": correct / seen, "valid_accuracy": valid_acc}
+        )
+        if progress:
+            print(
+                f"epoch {epoch}: loss {total_loss / seen:.4f}, train accuracy {correct / seen:.3f}, "
+                f"valid accuracy {valid_acc:.3f}",
+                flush=True,
+            )
+        score = valid_acc if valid_acc == valid_acc else correct / seen
+        if score > best_acc:
+            best_acc, best_state, best_epoch, stale = score, copy.deepcopy(network.state_dict()), epoch, 0
+        else:
+            stale += 1
+            if stale >= config.patience:
+                break
+    network.load_state_dict(best_state)
+    network.eval()
+    recognizer.recipe = {"optimiser": "Adam", **asdict(config)}
+    recognizer.metrics = {
+        "valid_accuracy": best_acc,
+        "best_epoch": best_epoch,
+        "epochs_run": len(history),
+        "train_seconds": round(time.perf_counter() - start, 1),
+        "n_train": int(len(train_set.labels)),
+        "n_valid": int(len(valid_set.labels)),
+        "threads": torch.get_num_threads(),
+        "history": history,
+    }
+    return recognizer

@@ -1,0 +1,398 @@
+"""Inverse kinematics for a named frame of a robot, with the hand held at a given posture.
+
+Two backends share one interface, :func:`solve`:
+
+- ``pinocchio`` (default): Levenberg-Marquardt on the pose error log6 (local frame),
+  damping raised on a rejected step and lowered on an accepted one, joints that reach a
+  limit frozen for the rest of the step, short attempts and then random restarts until
+  the time budget is spent;
+- ``mink``: mink's differential IK (a QP solved by DAQP) on the MuJoCo model of the same
+  URDF, with configuration and velocity limits, the hand joints frozen, and restarts.
+
+Targets are a position (m) and a unit quaternion **(w, x, y, z)** in the robot base frame.
+Only the arm joints move; the returned configuration is always inside the joint limits.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from lfo.errors import InputError
+
+BACKENDS = ("pinocchio", "mink")
+TOLERANCE = 1e-5  # pose error norm (log6: m and rad mixed), the TRAC-IK criterion
+REASON_UNREACHABLE = "unreachable"
+REASON_LIMITS = "joint_limits"
+REASON_ITERATIONS = "iteration_cap"
+REASON_TIME = "time_budget"
+
+
+@dataclass(frozen=True)
+class IKResult:
+    """Outcome of one solve. ``q`` is the full configuration (model.nq); errors in m and rad."""
+
+    q: np.ndarray
+    converged: bool
+    position_error: float
+    rotation_error: float
+    iterations: int
+    seconds: float
+    backend: str
+    restarts: int = 0
+    reason: str | None = None
+    frame: str = ""
+
+    def to_dict(self) -> dict:
+        return {
+            "converged": self.converged,
+            "q": [float(v) for v in self.q],
+            "frame": self.frame,
+            "position_error_m": self.position_error,
+            "rotation_error_rad": self.rotation_error,
+            "iterations": self.iterations,
+            "restarts": self.restarts,
+            "seconds": self.seconds,
+            "backend": self.backend,
+            "reason": self.reason,
+        }
+
+
+def check_target(position, quaternion_wxyz, *, warn=None) -> tuple[np.ndarray, np.ndarray]:
+    """Validate a target: finite position (3,), quaternion (4,) (w, x, y, z) of unit norm.
+
+    A quaternion within 1e-3 of unit norm is normalised (``warn`` is called with a message);
+    one further off is rejected.
+    """
+    p = np.asarray(position, dtype=float)
+    q = np.asarray(quaternion_wxyz, dtype=float)
+    if p.shape != (3,) or q.shape != (4,):
+        raise InputError(f"target: expected x y z and qw qx qy qz, got {p.size} + {q.size} numbers")
+    if not (np.all(np.isfinite(p)) and np.all(np.isfinite(q))):
+        raise InputError("target: position and quaternion must be finite (no NaN or inf)")
+    norm = float(np.linalg.norm(q))
+    if abs(norm - 1.0) > 1e-3:
+        raise InputError(f"target: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
+    if abs(norm - 1.0) > 1e-12 and warn is not None:
+        warn(f"target quaternion norm {norm:.9f} normalised to 1")
+    return p, q / norm
+
+
+def _rotation(q_wxyz: np.ndarray) -> np.ndarray:
+    w, x, y, z = q_wxyz
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def solve(
+    robot,
+    position,
+    quaternion_wxyz,
+    *,
+    frame: str | None = None,
+    seed_q=None,
+    hand: dict | None = None,
+    backend: str = "pinocchio",
+    tolerance: float = TOLERANCE,
+    time_budget: float = 0.005,
+    max_restarts: int = 1000,
+    rng: np.random.Generator | int | None = 0,
+    warn=None,
+) -> IKResult:
+    """Solve for ``frame`` (default: the robot's tool frame) at the target pose.
+
+    ``seed_q`` (model.nq, default: the home posture) seeds the first attempt; ``hand`` holds
+    named hand joints during the solve. Random restarts draw from ``rng`` (a seed), so
+    results are reproducible. ``time_budget`` (s) bounds the whole solve.
+    """
+    p, quat = check_target(position, quaternion_wxyz, warn=warn)
+    if backend not in BACKENDS:
+        raise InputError(f"unknown IK backend {backend!r} (choose from {', '.join(BACKENDS)})")
+    fid = robot.frame_id(frame)
+    seed = robot.home.copy() if seed_q is None else np.asarray(seed_q, dtype=float).copy()
+    if seed.shape != (robot.model.nq,) or not np.all(np.isfinite(seed)):
+        raise InputError(f"seed configuration: expected {robot.model.nq} finite numbers, got shape {seed.shape}")
+    seed = robot.with_hand(np.clip(seed, robot.lower, robot.upper), hand)
+    rng = np.random.default_rng(rng)
+    solver = PinocchioIK(robot, fid) if backend == "pinocchio" else MinkIK(robot, robot.model.frames[fid].name)
+    return solver.solve(p, _rotation(quat), seed, tolerance, time_budget, max_restarts, rng)
+
+
+@dataclass
+class PinocchioIK:
+    """Levenberg-Marquardt with restarts on the Pinocchio model (hand joints held).
+
+    Restarts start from the arm configurations of a precomputed table whose tool poses are
+    nearest the target (a k-d tree over position and orientation), then from random ones.
+    """
+
+    robot: object
+    frame_id: int
+    first_iterations: int = 25
+    restart_iterations: int = 12
+    data: object = field(init=False, repr=False)
+
+    def __post_init__(self):
+        from scipy.linalg import get_lapack_funcs
+
+        self.data = self.robot.model.createData()
+        self.arm_q = self.robot.arm_q
+        self.arm_v = self.robot.arm_v
+        self.lo = self.robot.lower[self.arm_q]
+        self.hi = self.robot.upper[self.arm_q]
+        margin = 0.02 * (self.hi - self.lo)
+        self.seed_lo, self.seed_hi = self.lo + margin, self.hi - margin
+        self._posv = get_lapack_funcs("posv", dtype=np.float64)
+        self._eye = np.eye(6)
+
+    def _jacobian_error(self, q: np.ndarray, target):
+        """(J (6, n_arm) in the frame, pose error log6 (6,)) at ``q``; one kinematics pass."""
+        import pinocchio as pin
+
+        model, data, fid = self.robot.model, self.data, self.frame_id
+        pin.computeJointJacobians(model, data, q)  # forward kinematics and every joint's Jacobian
+        placement = pin.updateFramePlacement(model, data, fid)
+        jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL)[:, self.arm_v]
+        return jac, pin.log6(placement.actInv(target)).vector
+
+    def _error(self, q: np.ndarray, target) -> np.ndarray:
+        return self._jacobian_error(q, target)[1]
+
+    def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float):
+        tol2 = tolerance * tolerance
+        jac, err = self._jacobian_error(q, target)
+        cost = float(err @ err)
+        damping = 1e-4
+        arm_q, lo, hi = self.arm_q, self.lo, self.hi
+        for it in range(iterations):
+            if cost <= tol2:
+                return q, err, it, True
+            if time.perf_counter() > deadline:
+                return q, err, it, False
+            _, x, info = self._posv(jac @ jac.T + damping * self._eye, err)
+            step = jac.T @ x
+            arm = q[arm_q]
+            trial = arm + step
+            hit = (trial < lo) | (trial > hi)
+            if hit.any():  # one active-set pass: freeze the joints a full step would push past a limit
+                jf = jac * ~hit
+                _, x, info = self._posv(jf @ jf.T + damping * self._eye, err)
+                trial = np.clip(arm + jf.T @ x, lo, hi)
+            candidate = q.copy()
+            candidate[arm_q] = trial
+            new_jac, new_err = self._jacobian_error(candidate, target)
+            new_cost = float(new_err @ new_err)
+            if new_cost < cost:
+                q, jac, err, cost = candidate, new_jac, new_err, new_cost
+                damping = max(damping * 0.1, 1e-10)
+            else:
+                damping = min(damping * 10.0, 1e2)
+        return q, err, iterations, cost <= tol2
+
+    def solve(self, p, R, seed, tolerance, time_budget, max_restarts, rng) -> IKResult:
+        import pinocchio as pin
+
+        table = _seed_table(self.robot, self.frame_id)  # built once per robot and frame, before the clock
+        start = time.perf_counter()
+        deadline = start + time_budget
+        target = pin.SE3(R, p)
+        seeds = iter(table.nearest(p, R))
+        q, best_q, best_err = seed, seed, None
+        total, restarts = 0, 0
+        iterations = self.first_iterations
+        while True:
+            q, err, its, ok = self._attempt(q, target, tolerance, iterations, deadline)
+            total += its
+            if best_err is None or err @ err < best_err @ best_err:
+                best_q, best_err = q, err
+            if ok or time.perf_counter() > deadline or restarts >= max_restarts:
+                break
+            restarts += 1
+            q = seed.copy()
+            near = next(seeds, None)
+            q[self.arm_q] = near if near is not None else rng.uniform(self.seed_lo, self.seed_hi)
+            iterations = self.restart_iterations
+        return _result(
+            self.robot,
+            best_q,
+            best_err,
+            total,
+            restarts,
+            start,
+            "pinocchio",
+            tolerance,
+            self.robot.model.frames[self.frame_id].name,
+        )
+
+
+class _SeedTable:
+    """Arm configurations with their frame poses, for seeding restarts near the target."""
+
+    SIZE = 5000
+    K = 16
+    ROTATION_WEIGHT = 0.1  # m per unit of quaternion distance
+
+    def __init__(self, robot, frame_id: int, seed: int = 12345):
+        import pinocchio as pin
+        from scipy.spatial import cKDTree
+
+        rng = np.random.default_rng(seed)
+        lo, hi = robot.lower[robot.arm_q], robot.upper[robot.arm_q]
+        margin = 0.02 * (hi - lo)
+        self.arm = rng.uniform(lo + margin, hi - margin, size=(self.SIZE, len(robot.arm_q)))
+        data = robot.model.createData()
+        keys = np.zeros((self.SIZE, 7))
+        q = robot.home.copy()
+        for i, arm in enumerate(self.arm):
+            q[robot.arm_q] = arm
+            pin.forwardKinematics(robot.model, data, q)
+            placement = pin.updateFramePlacement(robot.model, data, frame_id)
+            keys[i] = self._key(placement.translation, placement.rotation)
+        self.tree = cKDTree(keys)
+
+    def _key(self, p, R):
+        import pinocchio as pin
+
+        quat = pin.Quaternion(R).coeffs()  # x, y, z, w
+        quat = quat if quat[3] >= 0 else -quat
+        return np.concatenate([p, self.ROTATION_WEIGHT * quat])
+
+    def nearest(self, p, R) -> list[np.ndarray]:
+        _, index = self.tree.query(self._key(p, R), k=self.K)
+        return [self.arm[i] for i in np.atleast_1d(index)]
+
+
+_tables: dict[tuple[str, int], _SeedTable] = {}
+
+
+def _seed_table(robot, frame_id: int) -> _SeedTable:
+    key = (robot.name, frame_id)
+    if key not in _tables:
+        _tables[key] = _SeedTable(robot, frame_id)
+    return _tables[key]
+
+
+def _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame) -> IKResult:
+    pos_err, rot_err = float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
+    converged = bool(math.hypot(pos_err, rot_err) <= tolerance and robot.in_limits(q))
+    reason = None
+    if not converged:
+        if not robot.in_limits(q):
+            reason = REASON_LIMITS
+        elif pos_err > 0.05:  # far off after every restart: outside the workspace
+            reason = REASON_UNREACHABLE
+        else:
+            reason = REASON_TIME if restarts else REASON_ITERATIONS
+    return IKResult(
+        q, converged, pos_err, rot_err, iterations, time.perf_counter() - start, backend, restarts, reason, frame
+    )
+
+
+@dataclass
+class MinkIK:
+    """mink's QP differential IK on the MuJoCo model of the robot, hand joints frozen."""
+
+    robot: object
+    frame: str
+    dt: float = 0.05
+    max_step: float = 0.5  # rad per iteration for every arm joint
+    damping: float = 1e-6  # DAQP fails on 7-DoF arms with mink's default 1e-12
+    first_iterations: int = 60
+    restart_iterations: int = 30
+
+    def __post_init__(self):
+        import mink
+        import mujoco
+
+        model, self.addresses, prefix = self.robot.mujoco()
+        self.mj = model
+        self.body = (
+            prefix + self.frame
+            if prefix and mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, self.frame) < 0
+            else self.frame
+        )
+        if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, self.body) < 0:
+            raise InputError(f"mink backend: frame {self.frame!r} is not a body of the MuJoCo model")
+        self.configuration = mink.Configuration(model)
+        self.task = mink.FrameTask(self.body, "body", position_cost=1.0, orientation_cost=1.0, lm_damping=1e-6)
+        joint_names = list(self.robot.spec.arm_joints)
+        mj_names = {
+            addr: mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j)
+            for j in range(model.njnt)
+            for addr in [int(model.jnt_qposadr[j])]
+        }
+        velocity = {mj_names[self.addresses[n]]: self.max_step / self.dt for n in joint_names}
+        self.limits = [mink.ConfigurationLimit(model, gain=0.5), mink.VelocityLimit(model, velocity)]
+        hand_dofs = [
+            int(model.jnt_dofadr[j]) for j in range(model.njnt) if mj_names[int(model.jnt_qposadr[j])] not in velocity
+        ]
+        self.constraints = [mink.DofFreezingTask(model, hand_dofs)] if hand_dofs else []
+        self.qpos_of = np.array([self.addresses[self.robot.model.names[j]] for j in range(1, self.robot.model.njoints)])
+        self.q_of = np.array([self.robot.model.idx_qs[j] for j in range(1, self.robot.model.njoints)])
+        self.arm_q = self.robot.arm_q
+        self._check = PinocchioIK(self.robot, self.robot.frame_id(self.frame))
+
+    def _to_mj(self, q):
+        qpos = self.mj.qpos0.copy()
+        qpos[self.qpos_of] = q[self.q_of]
+        return qpos
+
+    def _to_pin(self, qpos, like):
+        q = like.copy()
+        q[self.q_of] = qpos[self.qpos_of]
+        return q
+
+    def solve(self, p, R, seed, tolerance, time_budget, max_restarts, rng) -> IKResult:
+        import mink
+
+        start = time.perf_counter()
+        deadline = start + time_budget
+        import pinocchio as pin
+
+        target = mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(R), p)
+        goal = pin.SE3(R, p)
+        self.task.set_target(target)
+        lo, hi = self.robot.lower[self.arm_q], self.robot.upper[self.arm_q]
+        q, best_q, best_err, total, restarts = seed.copy(), seed.copy(), None, 0, 0
+        iterations = self.first_iterations
+        while True:
+            self.configuration.update(self._to_mj(q))
+            err = self.task.compute_error(self.configuration)
+            for _ in range(iterations):
+                if err @ err <= tolerance * tolerance or time.perf_counter() > deadline:
+                    break
+                try:
+                    v = mink.solve_ik(
+                        self.configuration,
+                        [self.task],
+                        self.dt,
+                        "daqp",
+                        damping=self.damping,
+                        limits=self.limits,
+                        constraints=self.constraints,
+                    )
+                except mink.NoSolutionFound:
+                    break
+                self.configuration.integrate_inplace(v, self.dt)
+                err = self.task.compute_error(self.configuration)
+                total += 1
+            q = self._to_pin(self.configuration.q, seed)
+            q[self.arm_q] = np.clip(q[self.arm_q], lo, hi)
+            err = self._check._error(q, goal)
+            if best_err is None or err @ err < best_err @ best_err:
+                best_q, best_err = q, err
+            if err @ err <= tolerance * tolerance or time.perf_counter() > deadline or restarts >= max_restarts:
+                break
+            restarts += 1
+            q = seed.copy()
+            q[self.arm_q] = rng.uniform(lo, hi)
+            iterations = self.restart_iterations
+        return _result(self.robot, best_q, best_err, total, restarts, start, "mink", tolerance, self.frame)

@@ -1,0 +1,178 @@
+"""The grasp-type CNN: images, training, checkpoints, fusion with affordance."""
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from lfo.affordance import AffordanceDB
+from lfo.datasets import LabelledImage
+from lfo.errors import InputError, NotFoundError
+from lfo.recognition.images import load_image
+from lfo.recognition.recognize import fuse_one
+from lfo.recognition.recognizer import Recognizer
+from lfo.recognition.train import ImageSet, TrainConfig, augment, load_set, train
+from lfo.taxonomy import default_taxonomy
+
+from conftest import run_lfo
+
+CLASSES = ("power_sphere", "tripod", "medium_wrap")
+
+
+def _toy_set(n_per_class: int, size: int, seed: int) -> ImageSet:
+    """Three classes a CNN can tell apart: a bright square in a different corner, on noise."""
+    rng = np.random.default_rng(seed)
+    images, labels = [], []
+    for label in range(3):
+        for _ in range(n_per_class):
+            im = rng.integers(0, 90, (size, size, 3), dtype=np.uint8)
+            r, c = [(0, 0), (size // 2, 0), (0, size // 2)][label]
+            im[r : r + size // 2, c : c + size // 2] = 220
+            images.append(im)
+            labels.append(label)
+    return ImageSet(np.stack(images), np.asarray(labels))
+
+
+@pytest.fixture(scope="module")
+def trained():
+    config = TrainConfig(input_size=32, epochs=3, patience=3, batch_size=16, seed=0, threads=2, translate=0.0)
+    prior = {g: 1 / 3 for g in CLASSES}
+    return train(_toy_set(20, 32, 0), _toy_set(6, 32, 1), CLASSES, prior, config, progress=False)
+
+
+def test_training_lowers_the_loss_and_learns(trained):
+    history = trained.metrics["history"]
+    assert history[-1]["loss"] < history[0]["loss"]
+    assert trained.metrics["valid_accuracy"] > 0.6
+    assert trained.recipe["optimiser"] == "Adam" and trained.recipe["seed"] == 0
+
+
+def test_training_is_deterministic_for_a_seed():
+    config = TrainConfig(input_size=32, epochs=1, batch_size=16, seed=5, threads=2)
+    prior = {g: 1 / 3 for g in CLASSES}
+    a = train(_toy_set(8, 32, 0), _toy_set(2, 32, 1), CLASSES, prior, config, progress=False)
+    b = train(_toy_set(8, 32, 0), _toy_set(2, 32, 1), CLASSES, prior, config, progress=False)
+    probe = _toy_set(2, 32, 9).images
+    assert np.array_equal(a.probabilities(probe), b.probabilities(probe))
+
+
+def test_checkpoint_round_trips_predictions(trained, tmp_path):
+    probe = _toy_set(3, 32, 7).images
+    path = trained.save(tmp_path / "m.pt")
+    loaded = Recognizer.load(path)
+    assert loaded.classes == CLASSES and loaded.input_size == 32 and loaded.grasp_prior == trained.grasp_prior
+    assert loaded.metrics["valid_accuracy"] == trained.metrics["valid_accuracy"]
+    assert np.array_equal(loaded.probabilities(probe), trained.probabilities(probe))
+    half = Recognizer.load(trained.save(tmp_path / "h.pt", half=True))
+    assert (tmp_path / "h.pt").stat().st_size < 0.6 * (tmp_path / "m.pt").stat().st_size
+    np.testing.assert_allclose(half.probabilities(probe), trained.probabilities(probe), atol=0.02)
+
+
+def test_mismatched_or_broken_checkpoints(trained, tmp_path):
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a checkpoint")
+    with pytest.raises(InputError, match="not an lfo checkpoint"):
+        Recognizer.load(bad)
+    with pytest.raises(NotFoundError, match="not a file"):
+        Recognizer.load(tmp_path / "missing.pt")
+    truncated = tmp_path / "cut.pt"
+    truncated.write_bytes(trained.save(tmp_path / "full.pt").read_bytes()[:5000])
+    with pytest.raises(InputError):
+        Recognizer.load(truncated)
+    foreign = Recognizer(
+        trained.network, ("lateral", "tripod", "medium_wrap"), 32, "resnet18", trained.mean, trained.std, {}
+    )
+    with pytest.raises(NotFoundError, match="class 'lateral' is not a grasp type"):
+        foreign.columns_in(default_taxonomy())
+
+
+def test_model_output_is_mapped_by_id_onto_the_taxonomy(trained):
+    tax = default_taxonomy()
+    probs = trained.probabilities(_toy_set(1, 32, 3).images)
+    full = trained.to_taxonomy(probs, tax)
+    assert full.shape == (3, 13)
+    np.testing.assert_allclose(full[:, tax.index("tripod")], probs[:, 1])
+    assert np.all(full[:, tax.index("small_diameter")] == 0)
+
+
+def test_fusion_with_affordance_and_fallbacks(trained):
+    db = AffordanceDB.shipped()
+    p = np.array([0.2, 0.7, 0.1])  # power_sphere, tripod, medium_wrap
+    apple = fuse_one(trained, p, db, "the red apple", "varied", "x.png")
+    assert apple.grasp_type == "power_sphere" and apple.method == "cnn+varied" and apple.match.key == "apple"
+    assert sum(apple.posterior.values()) == pytest.approx(1.0)
+    unknown = fuse_one(trained, p, db, "teapot", "varied", "x.png")
+    assert unknown.grasp_type == "tripod" and unknown.method == "cnn" and unknown.flags == ["no_affordance_match"]
+    none = fuse_one(trained, p, db, None, "varied", "x.png")
+    assert none.flags == ["no_object_name"]
+    mug = fuse_one(trained, p, db, "mug", "varied", "x.png")
+    assert any(f.startswith("model_lacks_types") for f in mug.flags) or mug.flags == ["cnn_outside_support"]
+
+
+def test_images_of_any_size_with_exif_orientation(tmp_path):
+    im = Image.new("RGB", (40, 20), (0, 0, 255))
+    im.paste((255, 0, 0), (0, 0, 20, 20))  # left half red
+    exif = Image.Exif()
+    exif[0x0112] = 6  # orientation: rotate 90 degrees clockwise to display
+    im.save(tmp_path / "rot.jpg", exif=exif, quality=95)
+    out = load_image(tmp_path / "rot.jpg", 16)
+    assert out.shape == (16, 16, 3) and out.dtype == np.uint8
+    assert out[2, 8, 0] > 200 and out[13, 8, 2] > 200  # red on top after the EXIF rotation
+
+
+def test_bad_images(tmp_path):
+    text = tmp_path / "notes.png"
+    text.write_text("not an image")
+    with pytest.raises(InputError, match="not an image"):
+        load_image(text, 32)
+    with pytest.raises(NotFoundError):
+        load_image(tmp_path / "none.png", 32)
+    with pytest.raises(InputError, match="directory"):
+        load_image(tmp_path, 32)
+    good = tmp_path / "good.png"
+    Image.new("RGB", (10, 10)).save(good)
+    items = [LabelledImage(good, "apple", "tripod"), LabelledImage(text, "apple", "tripod")]
+    loaded = load_set(items, CLASSES, 32, progress=False)
+    assert len(loaded.labels) == 1 and loaded.skipped[0][0] == str(text)
+
+
+def test_augmentation_keeps_shape_and_range():
+    import torch
+
+    x = torch.rand(4, 3, 32, 32)
+    y = augment(x, TrainConfig(), torch.Generator().manual_seed(0))
+    assert y.shape == x.shape and float(y.min()) >= 0 and float(y.max()) <= 1
+    assert not torch.equal(x, y)
+
+
+def test_cli_train_and_recognize(tmp_path):
+    root = tmp_path / "data"
+    toy = _toy_set(6, 32, 2)
+    labels = ["PowerSphere", "Tripod", "MediumWrap"]
+    for split in ("train", "valid"):
+        for k, (image, label) in enumerate(zip(toy.images, toy.labels, strict=True)):
+            folder = root / split / labels[label]
+            folder.mkdir(parents=True, exist_ok=True)
+            Image.fromarray(image).save(folder / f"apple_{k}.png")
+    (root / "train" / "Tripod" / "broken_0.png").write_text("truncated")
+    model = tmp_path / "m.pt"
+    r = run_lfo("train", str(root), "-o", str(model), "--size", "32", "--epochs", "1", "--quiet", "--threads", "2")
+    assert r.returncode == 0, r.stderr
+    assert "skipped" in r.stderr and "broken_0.png" in r.stderr
+    image = root / "train" / "PowerSphere" / "apple_0.png"
+    r = run_lfo(
+        "recognize", "--image", str(image), "--instruction", "Pick up the apple", "--model", str(model), "--json"
+    )
+    assert r.returncode == 0, r.stderr
+    import json
+
+    d = json.loads(r.stdout)
+    assert d["match"]["key"] == "apple" and d["grasp_type"] in ("power_sphere", "sphere_4_finger")
+    assert set(d) >= {"p_image", "affordance", "posterior", "grasp_type", "method", "flags"}
+    r = run_lfo("recognize", "--image", str(root / "train"), "--object", "apple", "--model", str(model), "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert len(d["results"]) == 18 and len(d["skipped"]) == 1
+    r = run_lfo("recognize", "--image", str(tmp_path / "nothing.jpg"), "--model", str(model))
+    assert r.returncode == 3 and "does not exist" in r.stderr
+    r = run_lfo("recognize", "--image", str(image), "--model", str(root / "train" / "Tripod" / "broken_0.png"))
+    assert r.returncode == 2 and "not an lfo checkpoint" in r.stderr and "Traceback" not in r.stderr

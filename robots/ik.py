@@ -71,9 +71,9 @@ def check_target(position, quaternion_wxyz, *, warn=None) -> tuple[np.ndarray, n
     q = np.asarray(quaternion_wxyz, dtype=float)
     if p.shape != (3,) or q.shape != (4,):
         raise InputError(f"target: expected x y z and qw qx qy qz, got {p.size} + {q.size} numbers")
-    if not (np.all(np.isfinite(p)) and np.all(np.isfinite(q))):
+    if not math.isfinite(float(p.sum() + q.sum())):  # one check catches any NaN or inf
         raise InputError("target: position and quaternion must be finite (no NaN or inf)")
-    norm = float(np.linalg.norm(q))
+    norm = math.sqrt(float(q @ q))
     if abs(norm - 1.0) > 1e-3:
         raise InputError(f"target: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
     if abs(norm - 1.0) > 1e-12 and warn is not None:
@@ -117,13 +117,29 @@ def solve(
     if backend not in BACKENDS:
         raise InputError(f"unknown IK backend {backend!r} (choose from {', '.join(BACKENDS)})")
     fid = robot.frame_id(frame)
-    seed = robot.home.copy() if seed_q is None else np.asarray(seed_q, dtype=float).copy()
-    if seed.shape != (robot.model.nq,) or not np.all(np.isfinite(seed)):
-        raise InputError(f"seed configuration: expected {robot.model.nq} finite numbers, got shape {seed.shape}")
-    seed = robot.with_hand(np.clip(seed, robot.lower, robot.upper), hand)
-    rng = np.random.default_rng(rng)
-    solver = PinocchioIK(robot, fid) if backend == "pinocchio" else MinkIK(robot, robot.model.frames[fid].name)
-    return solver.solve(p, _rotation(quat), seed, tolerance, time_budget, max_restarts, rng)
+    if seed_q is None:
+        seed = robot.home
+    else:
+        seed = np.asarray(seed_q, dtype=float)
+        if seed.shape != (robot.model.nq,) or not math.isfinite(float(seed.sum())):
+            raise InputError(f"seed configuration: expected {robot.model.nq} finite numbers, got shape {seed.shape}")
+        seed = np.minimum(np.maximum(seed, robot.lower), robot.upper)
+    if hand:
+        seed = robot.with_hand(seed, hand)
+    return _solver(robot, fid, backend).solve(p, _rotation(quat), seed, tolerance, time_budget, max_restarts, rng)
+
+
+_solvers: dict[tuple, object] = {}
+
+
+def _solver(robot, frame_id: int, backend: str):
+    """One solver object per robot, frame and backend (they hold work buffers and tables)."""
+    key = (id(robot), frame_id, backend)
+    if key not in _solvers:
+        _solvers[key] = (
+            PinocchioIK(robot, frame_id) if backend == "pinocchio" else MinkIK(robot, robot.model.frames[frame_id].name)
+        )
+    return _solvers[key]
 
 
 @dataclass
@@ -136,18 +152,19 @@ class PinocchioIK:
 
     robot: object
     frame_id: int
-    first_iterations: int = 25
+    first_iterations: int = 15
     restart_iterations: int = 12
+    stall: int = 3  # rejected steps in a row that end an attempt
     data: object = field(init=False, repr=False)
 
     def __post_init__(self):
         from scipy.linalg import get_lapack_funcs
 
         self.data = self.robot.model.createData()
-        self.arm_q = self.robot.arm_q
-        self.arm_v = self.robot.arm_v
-        self.lo = self.robot.lower[self.arm_q]
-        self.hi = self.robot.upper[self.arm_q]
+        self.arm_q = _as_slice(self.robot.arm_q)  # a slice when contiguous: views, not copies
+        self.arm_v = _as_slice(self.robot.arm_v)
+        self.lo = self.robot.lower[self.robot.arm_q]
+        self.hi = self.robot.upper[self.robot.arm_q]
         margin = 0.02 * (self.hi - self.lo)
         self.seed_lo, self.seed_hi = self.lo + margin, self.hi - margin
         self._posv = get_lapack_funcs("posv", dtype=np.float64)
@@ -171,21 +188,24 @@ class PinocchioIK:
         jac, err = self._jacobian_error(q, target)
         cost = float(err @ err)
         damping = 1e-4
-        arm_q, lo, hi = self.arm_q, self.lo, self.hi
+        rejected = 0
+        arm_q, lo, hi, posv = self.arm_q, self.lo, self.hi, self._posv
+        clock = time.perf_counter
         for it in range(iterations):
             if cost <= tol2:
                 return q, err, it, True
-            if time.perf_counter() > deadline:
+            if clock() > deadline:
                 return q, err, it, False
-            _, x, info = self._posv(jac @ jac.T + damping * self._eye, err)
-            step = jac.T @ x
+            normal = jac @ jac.T
+            normal.flat[::7] += damping
             arm = q[arm_q]
-            trial = arm + step
+            trial = arm + jac.T @ posv(normal, err)[1]
             hit = (trial < lo) | (trial > hi)
             if hit.any():  # one active-set pass: freeze the joints a full step would push past a limit
                 jf = jac * ~hit
-                _, x, info = self._posv(jf @ jf.T + damping * self._eye, err)
-                trial = np.clip(arm + jf.T @ x, lo, hi)
+                normal = jf @ jf.T
+                normal.flat[::7] += damping
+                trial = np.minimum(np.maximum(arm + jf.T @ posv(normal, err)[1], lo), hi)
             candidate = q.copy()
             candidate[arm_q] = trial
             new_jac, new_err = self._jacobian_error(candidate, target)
@@ -193,8 +213,12 @@ class PinocchioIK:
             if new_cost < cost:
                 q, jac, err, cost = candidate, new_jac, new_err, new_cost
                 damping = max(damping * 0.1, 1e-10)
+                rejected = 0
             else:
                 damping = min(damping * 10.0, 1e2)
+                rejected += 1
+                if rejected >= self.stall:  # stuck (typically pressed against a limit): restart sooner
+                    return q, err, it + 1, False
         return q, err, iterations, cost <= tol2
 
     def solve(self, p, R, seed, tolerance, time_budget, max_restarts, rng) -> IKResult:
@@ -204,7 +228,7 @@ class PinocchioIK:
         start = time.perf_counter()
         deadline = start + time_budget
         target = pin.SE3(R, p)
-        seeds = iter(table.nearest(p, R))
+        seeds = None
         q, best_q, best_err = seed, seed, None
         total, restarts = 0, 0
         iterations = self.first_iterations
@@ -217,8 +241,13 @@ class PinocchioIK:
                 break
             restarts += 1
             q = seed.copy()
+            if seeds is None:  # the first attempt failed: now look for table poses near the target
+                seeds = iter(table.nearest(p, R))
             near = next(seeds, None)
-            q[self.arm_q] = near if near is not None else rng.uniform(self.seed_lo, self.seed_hi)
+            if near is None:
+                rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+                near = rng.uniform(self.seed_lo, self.seed_hi)
+            q[self.arm_q] = near
             iterations = self.restart_iterations
         return _result(
             self.robot,
@@ -236,9 +265,9 @@ class PinocchioIK:
 class _SeedTable:
     """Arm configurations with their frame poses, for seeding restarts near the target."""
 
-    SIZE = 5000
-    K = 16
-    ROTATION_WEIGHT = 0.1  # m per unit of quaternion distance
+    SIZE = 20000
+    K = 12
+    ROTATION_WEIGHT = 1.0  # m per unit of quaternion distance
 
     def __init__(self, robot, frame_id: int, seed: int = 12345):
         import pinocchio as pin
@@ -265,9 +294,10 @@ class _SeedTable:
         quat = quat if quat[3] >= 0 else -quat
         return np.concatenate([p, self.ROTATION_WEIGHT * quat])
 
-    def nearest(self, p, R) -> list[np.ndarray]:
-        _, index = self.tree.query(self._key(p, R), k=self.K)
-        return [self.arm[i] for i in np.atleast_1d(index)]
+    def nearest(self, p, R) -> np.ndarray:
+        """(K, n_arm) arm configurations whose poses are nearest (p, R), nearest first."""
+        _, index = self.tree.query(self._key(p, R), k=self.K, eps=0.5)
+        return self.arm[np.atleast_1d(index)]
 
 
 _tables: dict[tuple[str, int], _SeedTable] = {}
@@ -280,12 +310,20 @@ def _seed_table(robot, frame_id: int) -> _SeedTable:
     return _tables[key]
 
 
+def _as_slice(index: np.ndarray):
+    index = np.asarray(index)
+    if index.size and np.array_equal(index, np.arange(index[0], index[0] + index.size)):
+        return slice(int(index[0]), int(index[0]) + index.size)
+    return index
+
+
 def _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame) -> IKResult:
-    pos_err, rot_err = float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
-    converged = bool(math.hypot(pos_err, rot_err) <= tolerance and robot.in_limits(q))
+    pos_err, rot_err = math.sqrt(float(err[:3] @ err[:3])), math.sqrt(float(err[3:] @ err[3:]))
+    inside = robot.in_limits(q)
+    converged = bool(math.hypot(pos_err, rot_err) <= tolerance and inside)
     reason = None
     if not converged:
-        if not robot.in_limits(q):
+        if not inside:
             reason = REASON_LIMITS
         elif pos_err > 0.05:  # far off after every restart: outside the workspace
             reason = REASON_UNREACHABLE
@@ -392,6 +430,7 @@ class MinkIK:
             if err @ err <= tolerance * tolerance or time.perf_counter() > deadline or restarts >= max_restarts:
                 break
             restarts += 1
+            rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
             q = seed.copy()
             q[self.arm_q] = rng.uniform(lo, hi)
             iterations = self.restart_iterations

@@ -140,7 +140,8 @@ class Robot:
         return self.spec.name
 
     def frame_id(self, frame: str | None) -> int:
-        frame = frame or self.spec.tool_frame
+        if frame is None:
+            return self.tool_frame_id
         if not self.model.existFrame(frame):
             names = sorted({f.name for f in self.model.frames if f.name != "universe"})
             raise NotFoundError(f"robot {self.name!r} has no frame {frame!r} (frames: {', '.join(names)})")
@@ -168,7 +169,7 @@ class Robot:
         return q
 
     def in_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:
-        return bool(np.all(q >= self.lower - tol) and np.all(q <= self.upper + tol))
+        return not ((q < self.lower - tol).any() or (q > self.upper + tol).any())
 
     def joint_table(self) -> list[dict]:
         rows = []

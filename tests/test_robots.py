@@ -46,8 +46,11 @@ def test_composed_hand_sits_where_the_mount_says():
         R_palm, p_palm = robot.fk(q, "palm_link")
         np.testing.assert_allclose(R_palm, R_tool @ mount.rotation, atol=1e-12)
         np.testing.assert_allclose(p_palm, p_tool + R_tool @ mount.position, atol=1e-12)
-        # The palm faces along the tool axis, 35 mm out.
+        # The palm faces along the tool axis, its centre (palm_link (-0.0093, 0, -0.0475)) on the axis.
         np.testing.assert_allclose(R_palm[:, 0], R_tool[:, 2], atol=1e-12)
+        centre = R_tool.T @ (p_palm + R_palm @ np.array([-0.0093, 0.0, -0.0475]) - p_tool)
+        np.testing.assert_allclose(centre[:2], [0.0, 0.0], atol=1e-9)
+        assert 0.005 < centre[2] < 0.05
     hand = pin.buildModelFromUrdf(str(__import__("robots.model").model._urdf_of("allegro_right_hand")[0]))
     hd = hand.createData()
     pin.framesForwardKinematics(hand, hd, pin.neutral(hand))

@@ -1,0 +1,139 @@
+# Robot-hand map: the Wonik Allegro right hand (16 DoF: index 0-3, middle 4-7, ring 8-11,
+# thumb 12-15; joints 0/4/8 spread the fingers, 1-3/5-7/9-11 flex them, 12 turns the thumb
+# into opposition, 13 swings it, 14-15 flex it). Radians. The hand has three fingers and a
+# thumb: types that use the little finger are approximated by the ring finger.
+format: lfo-grasp-map
+version: 1
+hand: allegro_right
+joints: [joint_0.0, joint_1.0, joint_2.0, joint_3.0, joint_4.0, joint_5.0, joint_6.0, joint_7.0,
+         joint_8.0, joint_9.0, joint_10.0, joint_11.0, joint_12.0, joint_13.0, joint_14.0, joint_15.0]
+tips: {index: link_3.0_tip, middle: link_7.0_tip, ring: link_11.0_tip, thumb: link_15.0_tip}
+# The hand frame: palm_link. The palm surface centre is at (0.011, 0, -0.0475) in palm_link;
+# x points out of the palm, z toward the fingertips, y toward the thumb side.
+frame: {link: palm_link, palm: [0.011, 0.0, -0.0475], normal: [1, 0, 0], fingers: [0, 0, 1], across: [0, 1, 0]}
+rest: {joint_12.0: 0.6}
+variation: 0.0
+grasps:
+  large_diameter:
+    contact: palm
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.06, 0.11]
+    grasp: {joint_1.0: 0.9, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.9, joint_6.0: 0.9, joint_7.0: 0.7,
+            joint_9.0: 0.9, joint_10.0: 0.9, joint_11.0: 0.7, joint_12.0: 1.3, joint_13.0: 0.4, joint_14.0: 0.7, joint_15.0: 0.7}
+    grasp_wide: {joint_1.0: 0.5, joint_2.0: 0.6, joint_3.0: 0.5, joint_5.0: 0.5, joint_6.0: 0.6, joint_7.0: 0.5,
+                 joint_9.0: 0.5, joint_10.0: 0.6, joint_11.0: 0.5, joint_12.0: 1.2, joint_13.0: 0.2, joint_14.0: 0.4, joint_15.0: 0.4}
+    pregrasp: {joint_12.0: 1.0}
+    efforts: {joint_1.0: 0.3, joint_2.0: 0.3, joint_5.0: 0.3, joint_6.0: 0.3, joint_9.0: 0.3, joint_10.0: 0.3, joint_14.0: 0.3, joint_15.0: 0.3}
+    approximated: "three fingers wrap where a human uses four"
+  small_diameter:
+    contact: palm
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.015, 0.04]
+    grasp: {joint_1.0: 1.4, joint_2.0: 1.5, joint_3.0: 1.2, joint_5.0: 1.4, joint_6.0: 1.5, joint_7.0: 1.2,
+            joint_9.0: 1.4, joint_10.0: 1.5, joint_11.0: 1.2, joint_12.0: 1.35, joint_13.0: 0.8, joint_14.0: 1.0, joint_15.0: 1.0}
+    grasp_wide: {joint_1.0: 1.1, joint_2.0: 1.2, joint_3.0: 1.0, joint_5.0: 1.1, joint_6.0: 1.2, joint_7.0: 1.0,
+                 joint_9.0: 1.1, joint_10.0: 1.2, joint_11.0: 1.0, joint_13.0: 0.6}
+    pregrasp: {joint_12.0: 1.0}
+    efforts: {joint_1.0: 0.4, joint_2.0: 0.4, joint_5.0: 0.4, joint_6.0: 0.4, joint_9.0: 0.4, joint_10.0: 0.4, joint_14.0: 0.4, joint_15.0: 0.4}
+    approximated: "three fingers wrap where a human uses four"
+  medium_wrap:
+    contact: palm
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.03, 0.07]
+    grasp: {joint_1.0: 1.2, joint_2.0: 1.2, joint_3.0: 0.9, joint_5.0: 1.2, joint_6.0: 1.2, joint_7.0: 0.9,
+            joint_9.0: 1.2, joint_10.0: 1.2, joint_11.0: 0.9, joint_12.0: 1.3, joint_13.0: 0.6, joint_14.0: 0.8, joint_15.0: 0.8}
+    grasp_wide: {joint_1.0: 0.9, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.9, joint_6.0: 0.9, joint_7.0: 0.7,
+                 joint_9.0: 0.9, joint_10.0: 0.9, joint_11.0: 0.7, joint_13.0: 0.4}
+    pregrasp: {joint_12.0: 1.0}
+    efforts: {joint_1.0: 0.35, joint_2.0: 0.35, joint_5.0: 0.35, joint_6.0: 0.35, joint_9.0: 0.35, joint_10.0: 0.35, joint_14.0: 0.35, joint_15.0: 0.35}
+    approximated: "three fingers wrap where a human uses four"
+  adducted_thumb:
+    contact: palm
+    fingers: [index, middle, ring]
+    aperture: [0.015, 0.04]
+    grasp: {joint_1.0: 1.3, joint_2.0: 1.4, joint_3.0: 1.1, joint_5.0: 1.3, joint_6.0: 1.4, joint_7.0: 1.1,
+            joint_9.0: 1.3, joint_10.0: 1.4, joint_11.0: 1.1, joint_12.0: 0.3, joint_13.0: 0.0, joint_14.0: 0.2, joint_15.0: 0.2}
+    grasp_wide: {joint_1.0: 1.0, joint_2.0: 1.1, joint_3.0: 0.9, joint_5.0: 1.0, joint_6.0: 1.1, joint_7.0: 0.9,
+                 joint_9.0: 1.0, joint_10.0: 1.1, joint_11.0: 0.9}
+    efforts: {joint_1.0: 0.35, joint_2.0: 0.35, joint_5.0: 0.35, joint_6.0: 0.35, joint_9.0: 0.35, joint_10.0: 0.35}
+    approximated: "three fingers hook where a human uses four; the thumb rests unopposed beside the index"
+  prismatic_4_finger:
+    contact: pads
+    object_approach: fingers
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.005, 0.05]
+    grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
+            joint_9.0: 0.9, joint_10.0: 0.3, joint_11.0: 0.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
+    grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_9.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
+    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_9.0: 0.25, joint_14.0: 0.25, joint_15.0: 0.25}
+    approximated: "three finger pads oppose the thumb where a human uses four"
+  prismatic_3_finger:
+    contact: pads
+    object_approach: fingers
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.005, 0.05]
+    grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
+            joint_9.0: 0.9, joint_10.0: 0.3, joint_11.0: 0.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
+    grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_9.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
+    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_9.0: 0.25, joint_14.0: 0.25, joint_15.0: 0.25}
+  prismatic_2_finger:
+    contact: pads
+    object_approach: fingers
+    fingers: [thumb, index, middle]
+    aperture: [0.005, 0.05]
+    grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
+            joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
+    grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
+    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_14.0: 0.25, joint_15.0: 0.25}
+  power_disk:
+    contact: palm
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.05, 0.12]
+    grasp: {joint_0.0: 0.3, joint_1.0: 0.8, joint_2.0: 0.9, joint_3.0: 0.6, joint_5.0: 0.8, joint_6.0: 0.9, joint_7.0: 0.6,
+            joint_8.0: -0.3, joint_9.0: 0.8, joint_10.0: 0.9, joint_11.0: 0.6, joint_12.0: 1.1, joint_13.0: 0.2, joint_14.0: 0.6, joint_15.0: 0.6}
+    grasp_wide: {joint_1.0: 0.4, joint_2.0: 0.6, joint_5.0: 0.4, joint_6.0: 0.6, joint_9.0: 0.4, joint_10.0: 0.6, joint_13.0: 0.0}
+    efforts: {joint_1.0: 0.3, joint_5.0: 0.3, joint_9.0: 0.3, joint_14.0: 0.3}
+    approximated: "three spread fingers where a human spreads four"
+  power_sphere:
+    contact: palm
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.05, 0.10]
+    grasp: {joint_0.0: 0.2, joint_1.0: 0.9, joint_2.0: 1.0, joint_3.0: 0.8, joint_5.0: 0.9, joint_6.0: 1.0, joint_7.0: 0.8,
+            joint_8.0: -0.2, joint_9.0: 0.9, joint_10.0: 1.0, joint_11.0: 0.8, joint_12.0: 1.35, joint_13.0: 0.5, joint_14.0: 0.8, joint_15.0: 0.8}
+    grasp_wide: {joint_1.0: 0.5, joint_2.0: 0.7, joint_5.0: 0.5, joint_6.0: 0.7, joint_9.0: 0.5, joint_10.0: 0.7, joint_13.0: 0.3}
+    efforts: {joint_1.0: 0.35, joint_2.0: 0.35, joint_5.0: 0.35, joint_6.0: 0.35, joint_9.0: 0.35, joint_10.0: 0.35, joint_14.0: 0.35, joint_15.0: 0.35}
+    approximated: "three fingers around the sphere where a human uses four"
+  precision_sphere:
+    contact: pads
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.04, 0.10]
+    grasp: {joint_0.0: 0.25, joint_1.0: 0.6, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.6, joint_6.0: 0.7, joint_7.0: 0.7,
+            joint_8.0: -0.25, joint_9.0: 0.6, joint_10.0: 0.7, joint_11.0: 0.7, joint_12.0: 1.3, joint_13.0: 0.4, joint_14.0: 0.6, joint_15.0: 0.7}
+    grasp_wide: {joint_1.0: 0.3, joint_2.0: 0.5, joint_5.0: 0.3, joint_6.0: 0.5, joint_9.0: 0.3, joint_10.0: 0.5, joint_13.0: 0.2}
+    efforts: {joint_2.0: 0.2, joint_3.0: 0.2, joint_6.0: 0.2, joint_7.0: 0.2, joint_10.0: 0.2, joint_11.0: 0.2, joint_15.0: 0.2}
+    approximated: "four pads where a human uses five"
+  tripod:
+    contact: pads
+    object_approach: fingers
+    fingers: [thumb, index, middle]
+    aperture: [0.005, 0.03]
+    grasp: {joint_1.0: 1.0, joint_2.0: 0.6, joint_3.0: 0.4, joint_5.0: 1.0, joint_6.0: 0.6, joint_7.0: 0.4,
+            joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.35, joint_13.0: 0.6, joint_14.0: 0.6, joint_15.0: 0.5}
+    efforts: {joint_2.0: 0.2, joint_3.0: 0.2, joint_6.0: 0.2, joint_7.0: 0.2, joint_15.0: 0.2}
+  extension_type:
+    contact: pads
+    object_approach: fingers
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.005, 0.05]
+    grasp: {joint_1.0: 0.25, joint_2.0: 0.05, joint_3.0: 0.05, joint_5.0: 0.25, joint_6.0: 0.05, joint_7.0: 0.05,
+            joint_9.0: 0.25, joint_10.0: 0.05, joint_11.0: 0.05, joint_12.0: 1.25, joint_13.0: 0.3, joint_14.0: 0.2, joint_15.0: 0.2}
+    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_9.0: 0.25, joint_14.0: 0.25}
+    approximated: "three flat fingers under the rim where a human uses four"
+  sphere_4_finger:
+    contact: pads
+    fingers: [thumb, index, middle, ring]
+    aperture: [0.04, 0.10]
+    grasp: {joint_0.0: 0.2, joint_1.0: 0.75, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.75, joint_6.0: 0.9, joint_7.0: 0.7,
+            joint_8.0: -0.2, joint_9.0: 0.75, joint_10.0: 0.9, joint_11.0: 0.7, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.7, joint_15.0: 0.7}
+    grasp_wide: {joint_1.0: 0.45, joint_2.0: 0.6, joint_5.0: 0.45, joint_6.0: 0.6, joint_9.0: 0.45, joint_10.0: 0.6, joint_13.0: 0.3}
+    efforts: {joint_1.0: 0.3, joint_5.0: 0.3, joint_9.0: 0.3, joint_14.0: 0.3}

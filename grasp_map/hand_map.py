@@ -8,6 +8,8 @@ human MyoHand used by the renderer and for robot hands::
     hand: myohand_right
     joints: [names of the hand joints this map drives]
     tips: {thumb: SITE, index: SITE, ...}     # fingertip frames, for closures
+    frame: {link, palm, normal, fingers, across, pads, max_aperture}   # robot hands: the grasp
+                                              # frame in link coordinates (see HandFrameSpec)
     rest: {joint: rad}                        # posture of joints a grasp does not name
     variation: 0.03                           # default std (rad) of sampled postures
     grasps:
@@ -92,6 +94,22 @@ class GraspPosture:
 
 
 @dataclass(frozen=True)
+class HandFrameSpec:
+    """Where a robot hand's grasp frame is: a link of the robot and, in that link's
+    coordinates, the palm surface point, the unit axes out of the palm, toward the
+    fingertips and toward the thumb side, the pinch point between the pads (m), and the
+    widest object span the hand can close on (m)."""
+
+    link: str
+    palm: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    fingers: tuple[float, float, float]
+    across: tuple[float, float, float]
+    pads: tuple[float, float, float]
+    max_aperture: float
+
+
+@dataclass(frozen=True)
 class HandMap:
     hand: str
     joints: tuple[str, ...]
@@ -100,6 +118,7 @@ class HandMap:
     variation: float
     grasps: dict[str, GraspPosture]
     source: str
+    frame: HandFrameSpec | None = None
 
     def __getitem__(self, grasp_type: str) -> GraspPosture:
         try:
@@ -142,7 +161,35 @@ def parse_hand_map(data: Any, source: str, taxonomy=None) -> HandMap:
         if gid is None:
             raise ValidationError(source, str(name), None, "is not a known grasp type")
         grasps[gid] = _parse_grasp(gid, raw, joints, rest, tips, source)
-    return HandMap(hand, joints, dict(tips), rest, float(variation), grasps, source)
+    frame = _parse_frame(data["frame"], source) if data.get("frame") is not None else None
+    return HandMap(hand, joints, dict(tips), rest, float(variation), grasps, source, frame)
+
+
+def _parse_frame(raw: Any, source: str) -> HandFrameSpec:
+    import math
+
+    if not isinstance(raw, dict) or not isinstance(raw.get("link"), str):
+        raise ValidationError(source, None, "frame", "must be a mapping with the hand frame's 'link'")
+
+    def vec(key: str, unit: bool, default=None):
+        value = raw.get(key, default)
+        ok = isinstance(value, list) and len(value) == 3 and all(isinstance(v, (int, float)) for v in value)
+        if not ok:
+            raise ValidationError(source, None, f"frame.{key}", "must be three numbers")
+        if unit:
+            norm = math.sqrt(sum(v * v for v in value))
+            if abs(norm - 1.0) > 1e-6:
+                raise ValidationError(source, None, f"frame.{key}", f"must be a unit vector (norm {norm:.4f})")
+        return tuple(float(v) for v in value)
+
+    normal, fingers, across = vec("normal", True), vec("fingers", True), vec("across", True)
+    if abs(sum(a * b for a, b in zip(normal, across, strict=True))) > 1e-6:
+        raise ValidationError(source, None, "frame.across", "must be perpendicular to the palm normal")
+    palm = vec("palm", False, [0.0, 0.0, 0.0])
+    aperture = raw.get("max_aperture", 0.1)
+    if not isinstance(aperture, (int, float)) or not 0 < aperture < 1:
+        raise ValidationError(source, None, "frame.max_aperture", "must be a span in metres in (0, 1)")
+    return HandFrameSpec(raw["link"], palm, normal, fingers, across, vec("pads", False, list(palm)), float(aperture))
 
 
 def _parse_grasp(gid: str, raw: Any, joints, rest, tips, source: str) -> GraspPosture:
@@ -161,7 +208,7 @@ def _parse_grasp(gid: str, raw: Any, joints, rest, tips, source: str) -> GraspPo
     if (
         not isinstance(aperture, list)
         or len(aperture) != 2
-        or not all(isinstance(a, (int, float)) and 0 < a < 1 for a in aperture)
+        or not all(isinstance(a, (int, float)) and 0 <= a < 1 for a in aperture)
         or aperture[0] > aperture[1]
     ):
         raise ValidationError(source, gid, "aperture", "must be [small, large] object spans in metres, small <= large")

@@ -256,15 +256,23 @@ def load_robot(name_or_path: str) -> Robot:
 
 
 # -- MuJoCo --------------------------------------------------------------------------------
-def _kinematic_urdf(urdf: Path) -> str:
-    """The URDF with visuals, collisions and inertials removed and MuJoCo compiler options that
-    keep every link (also fixed ones such as tool frames) as a body."""
+def _kinematic_urdf(urdf: Path, geometry: bool = False) -> str:
+    """The URDF with visuals and inertials removed (and collisions too, unless ``geometry``)
+    and MuJoCo compiler options that keep every link (also fixed ones such as tool frames)
+    as a body. With ``geometry`` the collision meshes' ``package://`` paths are resolved, so
+    MuJoCo can draw the robot (the visual meshes are COLLADA, which MuJoCo cannot read)."""
     tree = ET.parse(urdf)
     root = tree.getroot()
+    robots_dir = urdf.parents[2]  # .../example-robot-data/robots
+    removed = ("visual", "inertial") if geometry else ("visual", "collision", "inertial")
     for link in root.findall("link"):
-        for tag in ("visual", "collision", "inertial"):
+        for tag in removed:
             for element in link.findall(tag):
                 link.remove(element)
+        for mesh in link.iter("mesh"):
+            name = mesh.get("filename", "")
+            if name.startswith("package://example-robot-data/robots/"):
+                mesh.set("filename", str(robots_dir / name[len("package://example-robot-data/robots/") :]))
     for element in root.findall("mujoco"):
         root.remove(element)
     extension = ET.SubElement(root, "mujoco")
@@ -280,10 +288,10 @@ def _kinematic_urdf(urdf: Path) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
-def _spec_from_urdf(urdf: Path):
+def _spec_from_urdf(urdf: Path, geometry: bool = False):
     import mujoco
 
-    text = _kinematic_urdf(urdf)
+    text = _kinematic_urdf(urdf, geometry)
     # MjSpec.from_string needs a file-free URDF: no mesh references remain after the stripping.
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / urdf.name
@@ -291,16 +299,16 @@ def _spec_from_urdf(urdf: Path):
         return mujoco.MjSpec.from_file(str(path))
 
 
-def build_mujoco(spec: RobotSpec):
-    """(MjModel, {pinocchio joint name: qpos address}) of the robot."""
+def robot_spec(spec: RobotSpec, geometry: bool = False):
+    """(MjSpec, hand prefix) of the robot, hand attached; ``geometry`` keeps collision shapes to draw."""
     import mujoco
 
     urdf, _, _ = _urdf_of(spec.model)
-    arm = _spec_from_urdf(urdf)
+    arm = _spec_from_urdf(urdf, geometry)
     prefix = ""
     if spec.attach is not None:
         hand_urdf, _, _ = _urdf_of(spec.attach.model)
-        hand = _spec_from_urdf(hand_urdf)
+        hand = _spec_from_urdf(hand_urdf, geometry)
         parent = arm.body(spec.attach.parent_frame)
         if parent is None:
             raise ValidationError(spec.source, spec.name, "attach.parent_frame", "no such body in the MuJoCo model")
@@ -309,7 +317,15 @@ def build_mujoco(spec: RobotSpec):
         frame = parent.add_frame(pos=spec.attach.position.tolist(), quat=quat.tolist())
         prefix = "hand/"
         arm.attach(hand, prefix=prefix, frame=frame)
-    model = arm.compile()
+    if geometry:
+        arm.compiler.discardvisual = False  # geoms drawn without collisions must survive compilation
+    return arm, prefix
+
+
+def joint_addresses(model, spec: RobotSpec, prefix: str) -> dict[str, int]:
+    """{Pinocchio joint name: qpos address} for a MuJoCo model of the robot."""
+    import mujoco
+
     addresses = {}
     for j in range(model.njnt):
         name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j)
@@ -317,4 +333,11 @@ def build_mujoco(spec: RobotSpec):
     for joint in spec.arm_joints + spec.hand_joints:
         if joint not in addresses:
             raise InputError(f"robot {spec.name!r}: MuJoCo model lacks joint {joint!r}")
-    return model, addresses, prefix
+    return addresses
+
+
+def build_mujoco(spec: RobotSpec):
+    """(MjModel, {pinocchio joint name: qpos address}, hand body prefix) of the robot, kinematics only."""
+    arm, prefix = robot_spec(spec)
+    model = arm.compile()
+    return model, joint_addresses(model, spec, prefix), prefix

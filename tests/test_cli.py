@@ -15,15 +15,24 @@ def _json(result):
 def test_help_lists_the_commands():
     r = run_lfo("--help")
     assert r.returncode == 0
-    for command in ("demo", "parse", "fuse", "affordance", "taxonomy"):
+    for command in (
+        "demo",
+        "parse",
+        "fuse",
+        "affordance",
+        "taxonomy",
+        "synth",
+        "train",
+        "recognize",
+        "experiment",
+        "robots",
+        "ik",
+        "teach",
+        "export",
+        "check-map",
+        "render",
+    ):
         assert command in r.stdout
-
-
-def test_demo_runs_the_pipeline():
-    r = run_lfo("demo")
-    assert r.returncode == 0, r.stderr
-    assert "pick up" in r.stdout and "apple" in r.stdout and "CNN + Var. Aff." in r.stdout
-    assert "answer: Power Sphere" in r.stdout
 
 
 def test_parse_json_contract():

@@ -1,4 +1,4 @@
-"""``lfo demo``: the pipeline on the built-in example, printed as tables."""
+"""``lfo demo``: one demonstration to robot skills on the built-in example, end to end."""
 
 from __future__ import annotations
 
@@ -6,62 +6,74 @@ from lfo.cli.output import heading, table
 
 
 def register(commands) -> None:
-    p = commands.add_parser("demo", help="run the pipeline on the built-in example")
+    p = commands.add_parser("demo", help="a complete run on the built-in demonstration (image + instruction)")
+    p.add_argument("--out", default="lfo-demo", help="folder for the image, records, exports and pictures")
     p.set_defaults(run=run_demo)
 
 
 def run_demo(args) -> int:
-    import numpy as np
+    import io
+    from pathlib import Path
+
+    from PIL import Image
 
     from lfo.affordance import AffordanceDB
-    from lfo.fusion import METHOD_TITLES, METHODS, decide, fuse, vector_from_mapping
-    from lfo.parsing import parse_instruction
+    from lfo.atomic import write_atomic
+    from lfo.skill.export import FORMATS, export
+    from lfo.skill.record import save_record
+    from lfo.skill.scene import default_scene
+    from lfo.skill.teach import Teacher, summary_lines
+    from lfo.synth.run import build_plan
+    from lfo.synth.sets import set_spec
     from lfo.yamlio import load_package_yaml
+    from robots.render import render_record
 
     example = load_package_yaml("lfo", "demo.yaml")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    shot = example["image"]
+
     db = AffordanceDB.shipped()
-    tax = db.taxonomy
+    teacher = Teacher(db)  # loads torch: it must come before the first offscreen GL context
+    print(heading("1. Demonstration"))
+    from lfo.synth.render import GraspRenderer
 
-    print(heading("1. Instruction"))
-    print(f"  {example['instruction']}")
-    parsed = parse_instruction(example["instruction"], db)
-    print(
-        table(
-            [
-                ("verb", parsed.verb),
-                ("task", parsed.task),
-                ("object", parsed.object),
-                ("attributes", ", ".join(parsed.attributes) or "-"),
-                ("hand", parsed.laterality or "(not said)"),
-            ],
-            ("field", "value"),
-        )
+    _, _, items = build_plan(shot["set"], shot["index"] + 1, shot["seed"], None)
+    item = next(
+        i for i in items if i.object == shot["object"] and i.grasp == shot["grasp"] and i.index == shot["index"]
     )
+    renderer = GraspRenderer(shot["size"])
+    try:
+        pixels = renderer.render(item, set_spec(shot["set"]))
+    finally:
+        renderer.close()
+    buffer = io.BytesIO()
+    Image.fromarray(pixels).save(buffer, format="PNG")
+    image = write_atomic(out / "demonstration.png", buffer.getvalue())
+    print(f"  image: {image} (rendered: {shot['set']} {shot['object']}, the person used {shot['grasp']})")
+    print(f"  instruction: {example['instruction']!r}")
 
-    print(heading("2. Affordance lookup"))
-    m = parsed.object_match
-    entry = db.entries[m.key]
-    print(f"  {parsed.object!r} -> {m.key} ({m.method}, score {m.score:.2f}) in {db.source}")
-
-    print(heading("3. Fusion p(g|i,o) = p(g|i) p(g|o) / p(g)   (example p(g|i), uniform p(g))"))
-    p_image = vector_from_mapping(example["cnn_output"], tax, "lfo/data/demo.yaml")
-    p_image = p_image / p_image.sum()
-    varied, uniform = entry.vector(tax, "varied"), entry.vector(tax, "uniform")
-    post_v, post_u = fuse(p_image, varied).posterior, fuse(p_image, uniform).posterior
-    shown = [i for i in range(len(tax)) if p_image[i] > 0 or varied[i] > 0]
-    print(
-        table(
-            ((tax.ids[i], p_image[i], varied[i], uniform[i], post_u[i], post_v[i]) for i in shown),
-            ("grasp type", "p(g|i)", "varied p(g|o)", "uniform p(g|o)", "CNN+uniform", "CNN+varied"),
-        )
-    )
-
-    print(heading("4. The paper's five methods on this example"))
     rows = []
-    for method in METHODS:
-        choice = int(decide(method, p_image, varied, uniform, rng=example["seed"]))
-        rows.append((METHOD_TITLES[method], tax.ids[choice], "yes" if tax.ids[choice] == example["truth"] else "no"))
-    print(table(rows, ("method", "grasp type", f"= demonstrated ({example['truth']})")))
-    g = tax[tax.ids[int(np.argmax(post_v))]]
-    print(f"\nanswer: {g.name} (Feix {g.feix}, LfO class {g.lfo_class}) for task {parsed.task!r} on {m.key!r}")
+    for robot in example["robots"]:
+        print(heading(f"2. {robot}"))
+        result = teacher.teach(str(image), example["instruction"], robot, default_scene())
+        print("\n".join(summary_lines(result)))
+        record = save_record(result.record, out / f"{robot}.yaml")
+        files = [record]
+        if result.feasible:
+            for fmt in FORMATS:
+                suffix = "yaml" if fmt == "moveit" else "json"
+                files.append(write_atomic(out / f"{robot}.{fmt}.{suffix}", export(result.record, fmt)))
+            files.append(render_record(result.record, out / f"{robot}.png"))
+        rows.append(
+            (
+                robot,
+                result.grasp_type,
+                f"{result.probability:.2f}",
+                "yes" if result.feasible else "no",
+                ", ".join(p.name for p in files),
+            )
+        )
+    print(heading("3. Written"))
+    print(table(rows, ("robot", "grasp type", "p(g|i,o)", "feasible", f"files in {out}/")))
     return 0

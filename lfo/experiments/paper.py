@@ -78,7 +78,10 @@ def quick(config: ExperimentConfig) -> ExperimentConfig:
 
 # -- data, model, predictions ------------------------------------------------------------
 def ensure_set(set_name: str, per_pair: int, config: ExperimentConfig) -> Path:
+    from lfo.synth.gl import torch_before_gl
     from lfo.synth.run import render_set
+
+    torch_before_gl()  # experiments render and train in one process
 
     folder = config.data_dir / f"{set_name}_{config.size}px_{per_pair}_seed{config.seed}"
     render_set(

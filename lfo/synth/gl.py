@@ -69,3 +69,12 @@ def select_backend() -> str:
         else "unset MUJOCO_GL to let lfo try egl and osmesa"
     )
     raise GLUnavailableError(f"no offscreen OpenGL for rendering ({'; '.join(reasons)}); {hint}")
+
+
+def torch_before_gl() -> None:
+    """Import torch now, in a process that will both render and run the CNN.
+
+    Importing torch (its triton dependency) after an EGL context has existed in the process
+    crashes with a segmentation fault; importing it first is safe.
+    """
+    import torch  # noqa: F401

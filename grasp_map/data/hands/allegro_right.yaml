@@ -10,7 +10,9 @@ joints: [joint_0.0, joint_1.0, joint_2.0, joint_3.0, joint_4.0, joint_5.0, joint
 tips: {index: link_3.0_tip, middle: link_7.0_tip, ring: link_11.0_tip, thumb: link_15.0_tip}
 # The hand frame: palm_link. The palm surface centre is at (0.011, 0, -0.0475) in palm_link;
 # x points out of the palm, z toward the fingertips, y toward the thumb side.
-frame: {link: palm_link, palm: [0.011, 0.0, -0.0475], normal: [1, 0, 0], fingers: [0, 0, 1], across: [0, 1, 0]}
+# The pads point (where a pinch holds the object) is in front of the fingertips' closing arc.
+frame: {link: palm_link, palm: [0.011, 0.0, -0.0475], normal: [1, 0, 0], fingers: [0, 0, 1], across: [0, 1, 0],
+        pads: [0.06, 0.02, 0.09], max_aperture: 0.12}
 rest: {joint_12.0: 0.6}
 variation: 0.0
 grasps:

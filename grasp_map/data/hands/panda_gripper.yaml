@@ -9,7 +9,8 @@ joints: [panda_finger_joint1, panda_finger_joint2]
 tips: {thumb: panda_leftfinger, index: panda_rightfinger}
 # The hand frame: panda_hand_tcp, between the finger pads. The jaws close along its y axis;
 # z points out of the hand (the approach); both "normal" and "fingers" are the approach.
-frame: {link: panda_hand_tcp, palm: [0, 0, 0], normal: [0, 0, 1], fingers: [0, 0, 1], across: [1, 0, 0]}
+frame: {link: panda_hand_tcp, palm: [0, 0, 0], normal: [0, 0, 1], fingers: [0, 0, 1], across: [1, 0, 0],
+        pads: [0, 0, 0], max_aperture: 0.08}
 rest: {panda_finger_joint1: 0.04, panda_finger_joint2: 0.04}
 variation: 0.0
 grasps:
@@ -39,6 +40,7 @@ grasps:
     approximated: "three-finger pad pinch: one jaw stands for the three fingers"
   prismatic_2_finger:
     <<: *jaws
+    approximated: null             # a two-finger pad pinch is what a parallel gripper does
   power_disk:
     <<: *jaws
     approximated: "palm on a disk: two jaws across the disk, no palm contact"

@@ -1,0 +1,98 @@
+"""Time per demonstration, split by stage, and batch throughput.
+
+    .venv/bin/python benchmarks/teach.py [--n 40] [--robot panda]
+
+Renders a small set of demonstration images (ycb-mimic, 128 px) once, then times
+`Teacher.teach` on each (instruction "Pick up the <object>"), split into parsing, the CNN
+forward, fusion, planning (strategy + IK for every waypoint) and writing the record.
+Target: everything except the CNN adds at most 20 % on top of it (the median ratio).
+Then `lfo teach --batch` on the same demonstrations with 1 and 2 worker processes
+(start-up included: each worker loads torch and the model).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=40, help="demonstrations (default 40)")
+    parser.add_argument("--robot", default="panda")
+    args = parser.parse_args()
+
+    from lfo.synth.gl import torch_before_gl
+
+    torch_before_gl()
+    from lfo.affordance import AffordanceDB
+    from lfo.skill.record import save_record
+    from lfo.skill.scene import default_scene
+    from lfo.skill.teach import Teacher
+    from lfo.synth.run import render_set
+
+    with tempfile.TemporaryDirectory() as tmp:
+        data = Path(tmp) / "demos"
+        render_set("ycb-mimic", 1, 128, data, seed=3, workers=2, progress=False)
+        rows = [line.split(",")[:3] for line in (data / "manifest.csv").read_text().splitlines()[1:]]
+        demos = [(str(data / path), f"Pick up the {obj.replace('_', ' ')}") for path, obj, _ in rows][: args.n]
+        teacher = Teacher(AffordanceDB.shipped())
+        teacher.teach(demos[0][0], demos[0][1], args.robot, default_scene())  # warm: model, robot, IK tables
+        stages = {k: [] for k in ("parse", "cnn", "fusion", "planning", "writing")}
+        ratios = []
+        for image, instruction in demos:
+            result = teacher.teach(image, instruction, args.robot, default_scene())
+            start = time.perf_counter()
+            save_record(result.record, Path(tmp) / "record.yaml")
+            result.timings.writing = time.perf_counter() - start
+            t = result.timings
+            for k in stages:
+                stages[k].append(getattr(t, k))
+            ratios.append((t.parse + t.fusion + t.planning + t.writing) / t.cnn)
+        print(f"teach on {args.robot}: {len(demos)} demonstrations, medians (ms)")
+        print(f"{'stage':10s} {'median ms':>10s} {'vs CNN':>8s}")
+        cnn = statistics.median(stages["cnn"])
+        for k, v in stages.items():
+            print(f"{k:10s} {statistics.median(v) * 1e3:10.2f} {statistics.median(v) / cnn:8.2f}")
+        print(
+            f"everything but the CNN, median ratio to the CNN forward: {statistics.median(ratios):.2f} (target <= 0.20)"
+        )
+
+        manifest = Path(tmp) / "batch.csv"
+        manifest.write_text("image,instruction\n" + "".join(f"{i},{t}\n" for i, t in demos))
+        lfo = Path(sys.executable).with_name("lfo")
+        print(f"\nlfo teach --batch, {len(demos)} demonstrations (start-up included)")
+        for workers in (1, 2):
+            out = Path(tmp) / f"batch{workers}"
+            start = time.perf_counter()
+            done = subprocess.run(
+                [
+                    str(lfo),
+                    "teach",
+                    "--batch",
+                    str(manifest),
+                    "-o",
+                    str(out),
+                    "--robot",
+                    args.robot,
+                    "--workers",
+                    str(workers),
+                    "--json",
+                ],
+                capture_output=True,
+                text=True,
+                check=True,
+            )
+            wall = time.perf_counter() - start
+            summary = json.loads(done.stdout)
+            print(f"  {workers} worker(s): {wall:6.1f} s, {summary['done'] / wall:5.2f} demonstrations/s")
+
+
+if __name__ == "__main__":
+    main()

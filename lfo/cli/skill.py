@@ -1,0 +1,395 @@
+"""``lfo teach``, ``lfo export``, ``lfo check-map`` and ``lfo render``: from demonstration to robot skill."""
+
+from __future__ import annotations
+
+import os
+import sys
+
+from lfo.cli.output import emit_json, table
+
+
+def register(commands) -> None:
+    from lfo.skill.export import FORMATS
+
+    p = commands.add_parser(
+        "teach",
+        help="turn a demonstration (image + instruction) into a skill record",
+        description="Parse the instruction, recognise the grasp type, plan grasp-then-manipulate "
+        "on a robot and write the skill record (YAML, or JSON for a .json name).",
+    )
+    p.add_argument("--image", help="first-person image of the grasping hand")
+    p.add_argument("--instruction", help='verbal instruction, e.g. "Pick up the mug"')
+    p.add_argument(
+        "--batch",
+        metavar="DIR_OR_MANIFEST",
+        help="many demonstrations: a CSV with columns image, instruction (optional robot, object_pose), "
+        "or an lfo synth folder (its manifest; instruction 'Pick up the <object>')",
+    )
+    p.add_argument("--robot", default="panda", help="robot name (default panda)")
+    place = p.add_mutually_exclusive_group()
+    place.add_argument("--object-pose", metavar='"x y z [qw qx qy qz]"', help="object pose in the robot base frame")
+    place.add_argument("--scene", metavar="FILE", help="scene YAML (object pose, table height, destination)")
+    p.add_argument("--model", metavar="CKPT", help="recognizer checkpoint (default: the shipped model)")
+    p.add_argument("--kind", choices=("varied", "uniform"), default="varied")
+    p.add_argument("--grasp-type", help="skip recognition and use this grasp type")
+    p.add_argument("--db", metavar="FILE", help="affordance database")
+    p.add_argument("-o", "--output", help="record file (single) or folder (--batch)")
+    p.add_argument("--workers", type=int, default=1, help="processes for --batch")
+    p.add_argument("--limit", type=int, help="--batch: only the first N demonstrations")
+    p.add_argument("--json", action="store_true", help="print the record (single) or the summary (batch)")
+    p.set_defaults(run=run_teach)
+
+    p = commands.add_parser("export", help="export a skill record to ITES, tasqsym or MoveIt")
+    p.add_argument("record")
+    p.add_argument("--format", required=True, choices=FORMATS)
+    p.add_argument("-o", "--output", help="file to write (default: standard output)")
+    p.set_defaults(run=run_export)
+
+    p = commands.add_parser(
+        "check-map", help="test a robot's grasp map offline on every object of the affordance support"
+    )
+    p.add_argument("--robot", required=True)
+    p.add_argument("--objects", help="comma-separated object keys (default: all)")
+    p.add_argument("--db", metavar="FILE", help="affordance database")
+    p.add_argument("-o", "--output", metavar="DIR", help="write check.json and a contact sheet check.png here")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=run_check_map)
+
+    p = commands.add_parser("render", help="picture of a record's robot at pre-grasp, grasp and release")
+    p.add_argument("record")
+    p.add_argument("-o", "--output", required=True, help="PNG file")
+    p.add_argument("--size", type=int, default=320)
+    p.set_defaults(run=run_render)
+
+
+def _scene(args):
+    from lfo.skill.scene import default_scene, load_scene, scene_from_pose
+
+    if args.scene:
+        return load_scene(args.scene)
+    if args.object_pose:
+        return scene_from_pose(args.object_pose)
+    return default_scene()
+
+
+def run_teach(args) -> int:
+    from lfo.affordance import resolve_db
+    from lfo.errors import InputError
+
+    if args.batch:
+        return _teach_batch(args)
+    if not args.instruction or not args.instruction.strip():
+        raise InputError("--instruction is required (or --batch)")
+    from robots.model import load_robot
+
+    load_robot(args.robot)  # unknown robots fail before the model loads
+    from lfo.skill.record import save_record
+    from lfo.skill.teach import Teacher, summary_lines
+
+    if args.image is not None and not os.path.isfile(args.image):
+        from lfo.errors import NotFoundError
+
+        raise (InputError if os.path.exists(args.image) else NotFoundError)(f"image {args.image}: not a file")
+    teacher = Teacher(resolve_db(args.db), args.model)
+    result = teacher.teach(
+        args.image, args.instruction, args.robot, _scene(args), kind=args.kind, grasp_type=args.grasp_type
+    )
+    if args.output:
+        save_record(result.record, args.output)
+    if args.json:
+        emit_json(result.record)
+    else:
+        print("\n".join(summary_lines(result)))
+        if args.output:
+            print(f"wrote {args.output}")
+    return 0 if result.feasible else 4
+
+
+def _batch_items(source: str, robot: str, limit: int | None) -> list[dict]:
+    import csv
+    from pathlib import Path
+
+    from lfo.errors import InputError, NotFoundError
+
+    path = Path(source)
+    if not path.exists():
+        raise NotFoundError(f"--batch {source}: does not exist")
+    manifest = path / "manifest.csv" if path.is_dir() else path
+    if not manifest.is_file():
+        raise InputError(f"--batch {source}: no manifest.csv in the folder")
+    with manifest.open(newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    items = []
+    for n, row in enumerate(rows):
+        image = row.get("image") or row.get("path")
+        if not image:
+            raise InputError(f"{manifest}: line {n + 2} has no image/path column")
+        image = image if os.path.isabs(image) else str(manifest.parent / image)
+        instruction = row.get("instruction") or f"Pick up the {row.get('object', 'object').replace('_', ' ')}"
+        name = Path(image).stem if "object" not in row else f"{Path(image).parent.name}_{Path(image).stem}"
+        items.append(
+            {
+                "name": f"{n:05d}_{name}",
+                "image": image,
+                "instruction": instruction,
+                "robot": row.get("robot") or robot,
+                "object_pose": row.get("object_pose") or None,
+            }
+        )
+    return items[:limit] if limit else items
+
+
+_batch_teacher = None
+
+
+def _init_batch(db_path, model):
+    global _batch_teacher
+    from lfo.affordance import resolve_db
+    from lfo.skill.teach import Teacher
+
+    _batch_teacher = Teacher(resolve_db(db_path), model)
+
+
+def _teach_item(job):
+    from lfo.errors import LfoError
+    from lfo.skill.record import save_record
+    from lfo.skill.scene import default_scene, scene_from_pose
+
+    item, out, kind = job
+    target = os.path.join(out, item["name"] + ".yaml")
+    try:  # one bad demonstration is recorded in the summary and never stops the batch
+        scene = scene_from_pose(item["object_pose"]) if item["object_pose"] else default_scene()
+        result = _batch_teacher.teach(item["image"], item["instruction"], item["robot"], scene, kind=kind)
+        save_record(result.record, target)
+        return {
+            "name": item["name"],
+            "image": item["image"],
+            "status": "done",
+            "grasp_type": result.grasp_type,
+            "feasible": result.feasible,
+            "record": os.path.basename(target),
+            "seconds": result.timings.as_dict(),
+        }
+    except LfoError as err:
+        return {"name": item["name"], "image": item["image"], "status": "failed", "error": str(err)}
+    except Exception as err:  # an lfo bug on this item: keep going, say so
+        return {
+            "name": item["name"],
+            "image": item["image"],
+            "status": "failed",
+            "error": f"internal error: {type(err).__name__}: {err}",
+        }
+
+
+def _teach_batch(args) -> int:
+    import json
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    from tqdm import tqdm
+
+    from lfo.atomic import write_atomic
+    from lfo.errors import InputError, LfoError
+    from lfo.skill.record import load_record
+
+    if not args.output:
+        raise InputError("--batch needs -o OUTDIR")
+    os.makedirs(args.output, exist_ok=True)
+    items = _batch_items(args.batch, args.robot, args.limit)
+    summary_path = os.path.join(args.output, "summary.json")
+    results, todo = {}, []
+    for item in items:
+        target = os.path.join(args.output, item["name"] + ".yaml")
+        if os.path.exists(target):  # records are written atomically: one that loads is finished
+            try:
+                record = load_record(target)
+            except LfoError:
+                record = None  # damaged by hand: redo it
+            if record is not None:
+                results[item["name"]] = {
+                    "name": item["name"],
+                    "image": item["image"],
+                    "status": "done",
+                    "grasp_type": record["recognition"]["grasp_type"],
+                    "feasible": record["feasible"],
+                    "record": os.path.basename(target),
+                    "skipped": True,
+                }
+                continue
+        todo.append(item)
+    jobs = [(item, args.output, args.kind) for item in todo]
+    bar = tqdm(total=len(jobs), desc="teach", unit="demo", disable=args.json, dynamic_ncols=True)
+    if args.workers <= 1:
+        _init_batch(args.db, args.model)
+        for job in jobs:
+            r = _teach_item(job)
+            results[r["name"]] = r
+            bar.update(1)
+    else:
+        with ProcessPoolExecutor(
+            args.workers, mp_context=get_context("spawn"), initializer=_init_batch, initargs=(args.db, args.model)
+        ) as pool:
+            for r in pool.map(_teach_item, jobs):
+                results[r["name"]] = r
+                bar.update(1)
+    bar.close()
+    ordered = [results[i["name"]] for i in items]
+    failed = [r for r in ordered if r["status"] == "failed"]
+    summary = {
+        "total": len(ordered),
+        "done": len(ordered) - len(failed),
+        "failed": len(failed),
+        "redone": len(todo),
+        "items": ordered,
+    }
+    write_atomic(summary_path, json.dumps(summary, indent=2) + "\n")
+    if args.json:
+        emit_json(summary)
+    else:
+        print(
+            f"{args.output}: {summary['done']} of {summary['total']} demonstrations done "
+            f"({len(todo)} taught now, {summary['total'] - len(todo)} already there), {len(failed)} failed; "
+            f"summary {summary_path}"
+        )
+        for r in failed[:10]:
+            print(f"lfo: failed {r['name']}: {r['error']}", file=sys.stderr)
+    return 0
+
+
+def run_export(args) -> int:
+    from lfo.atomic import write_atomic
+    from lfo.skill.export import export
+    from lfo.skill.record import load_record
+
+    text = export(load_record(args.record), args.format)
+    if args.output:
+        write_atomic(args.output, text)
+        print(f"wrote {args.output}")
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def run_render(args) -> int:
+    from lfo.skill.record import load_record
+    from robots.render import render_record
+
+    path = render_record(load_record(args.record), args.output, args.size)
+    print(f"wrote {path}")
+    return 0
+
+
+def run_check_map(args) -> int:
+    import json
+
+    from grasp_map.catalog import default_catalog
+    from grasp_map.hand_map import shipped_hand_map
+    from lfo.affordance import resolve_db
+    from lfo.errors import NotFoundError
+    from lfo.skill.plan import plan_skill
+    from lfo.skill.scene import default_scene
+    from robots.model import load_robot
+
+    robot = load_robot(args.robot)
+    hand_map = shipped_hand_map(robot.spec.hand)
+    db = resolve_db(args.db)
+    catalog = default_catalog()
+    keys = [k.strip() for k in args.objects.split(",")] if args.objects else [k for k in db.keys() if k in catalog]
+    for key in keys:
+        if key not in db.entries or key not in catalog:
+            raise NotFoundError(f"--objects: {key!r} is not an object of both the database and the catalog")
+    rows, plans = [], []
+    for key in keys:
+        for grasp in db.entries[key].support:
+            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "grasp")
+            grasp_wp = plan.steps[0].waypoints[-1] if plan.feasible else None
+            span = plan.candidate.span if plan.candidate else None
+            rows.append(
+                {
+                    "object": key,
+                    "grasp_type": grasp,
+                    "feasible": plan.feasible,
+                    "grip": plan.candidate.label if plan.candidate else None,
+                    "reason": None
+                    if plan.feasible
+                    else (plan.rejected[-1]["reason"] if plan.rejected else "no candidate"),
+                    "position_error_m": grasp_wp.ik.position_error if grasp_wp else None,
+                    "rotation_error_rad": grasp_wp.ik.rotation_error if grasp_wp else None,
+                    "aperture_margin_m": (hand_map.frame.max_aperture - span) if span is not None else None,
+                    "approximated": hand_map[grasp].approximated,
+                }
+            )
+            plans.append(plan)
+    feasible = sum(r["feasible"] for r in rows)
+    if args.output:
+        from lfo.atomic import write_atomic
+
+        os.makedirs(args.output, exist_ok=True)
+        write_atomic(
+            os.path.join(args.output, "check.json"),
+            json.dumps({"robot": robot.name, "hand": hand_map.hand, "feasible": feasible, "pairs": rows}, indent=2)
+            + "\n",
+        )
+        _contact_sheet(robot, rows, plans, os.path.join(args.output, "check.png"))
+    if args.json:
+        emit_json({"robot": robot.name, "hand": hand_map.hand, "feasible": feasible, "pairs": rows})
+        return 0
+    print(
+        table(
+            (
+                (
+                    r["object"],
+                    r["grasp_type"],
+                    "yes" if r["feasible"] else "NO",
+                    r["grip"] or "-",
+                    f"{r['position_error_m']:.1e}" if r["position_error_m"] is not None else "-",
+                    f"{r['aperture_margin_m']:+.3f}" if r["aperture_margin_m"] is not None else "-",
+                    r["reason"] or "",
+                )
+                for r in rows
+            ),
+            ("object", "grasp type", "feasible", "grip", "IK pos err m", "aperture margin m", "reason"),
+        )
+    )
+    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible")
+    return 0
+
+
+def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) -> None:
+    import io
+
+    import numpy as np
+    from PIL import Image, ImageDraw
+
+    from grasp_map.catalog import default_catalog
+    from lfo.atomic import write_atomic
+    from lfo.skill.scene import default_scene
+    from robots.render import RobotRenderer
+
+    catalog = default_catalog()
+    scene = default_scene()
+    cells = []
+    renderers = {}
+    try:
+        for row, plan in zip(rows, plans, strict=True):
+            if row["object"] not in renderers:
+                renderers[row["object"]] = RobotRenderer(
+                    robot, catalog[row["object"]], scene.rotation, scene.position, scene.table_height, size
+                )
+            renderer = renderers[row["object"]]
+            q = plan.steps[0].waypoints[-1].q if plan.feasible else robot.home
+            image = Image.fromarray(renderer.render(np.asarray(q)))
+            draw = ImageDraw.Draw(image)
+            draw.text((4, 4), f"{row['object']}", fill=(255, 255, 255))
+            draw.text((4, 16), f"{row['grasp_type']}", fill=(255, 255, 255) if row["feasible"] else (255, 90, 90))
+            cells.append(image)
+    finally:
+        for renderer in renderers.values():
+            renderer.close()
+    rows_n = (len(cells) + columns - 1) // columns
+    sheet = Image.new("RGB", (columns * size, max(1, rows_n) * size))
+    for i, cell in enumerate(cells):
+        sheet.paste(cell, ((i % columns) * size, (i // columns) * size))
+    buffer = io.BytesIO()
+    sheet.save(buffer, format="PNG")
+    write_atomic(path, buffer.getvalue())

@@ -1,0 +1,1 @@
+"""From a recognised demonstration to a robot skill: scene, planning, skill records, exporters."""

@@ -1,0 +1,290 @@
+"""Planning a grasp-then-manipulate skill on a robot: candidates, IK, waypoints.
+
+For the chosen grasp type the strategy's candidates are tried in rank order; a candidate
+is kept when the pre-grasp, the grasp and every manipulation waypoint have IK solutions
+inside the joint limits (each seeded from the previous one, for continuity). Rejected
+candidates keep the reason. Poses are of the robot's tool frame in the base frame (m);
+quaternions are (w, x, y, z).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
+from lfo.errors import InputError
+from lfo.synth.geometry import quat_from_matrix
+
+LIFT = 0.10  # m, along the detach direction
+RETREAT = 0.10  # m, along the depart direction
+WIPE_STROKE = 0.10  # m, either side
+UP = np.array([0.0, 0.0, 1.0])
+TASK_SKILLS = {
+    "grasp": [],
+    "pick": ["PICK"],
+    "bring": ["PICK", "BRING"],
+    "place": ["PICK", "PLACE"],
+    "rotate": ["PICK", "ROTATE"],
+    "pour": ["PICK", "POUR"],
+    "wipe": ["WIPE"],
+    "open": ["OPEN"],
+    "release": [],
+    "unknown": ["PICK"],
+}
+
+
+@dataclass
+class Waypoint:
+    name: str
+    rotation: np.ndarray
+    position: np.ndarray
+    hand: str  # "open" | "closed"
+    q: np.ndarray | None = None
+    ik: object | None = None
+
+
+@dataclass
+class SkillStep:
+    skill: str
+    params: dict
+    waypoints: list[Waypoint]
+
+
+@dataclass
+class Plan:
+    robot: str
+    grasp_type: str
+    task: str
+    feasible: bool
+    candidate: GraspCandidate | None
+    rejected: list[dict]
+    steps: list[SkillStep]
+    hand_open: dict[str, float]
+    hand_closed: dict[str, float]
+    flags: list[str] = field(default_factory=list)
+    candidates_tried: int = 0
+    approximated: str | None = None
+    hand_efforts: dict[str, float] = field(default_factory=dict)
+
+
+def _rot_about(axis: np.ndarray, angle: float) -> np.ndarray:
+    axis = axis / np.linalg.norm(axis)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
+
+
+def _turn(wp_rot, wp_pos, axis, centre, angle):
+    R = _rot_about(axis, angle)
+    return R @ wp_rot, centre + R @ (wp_pos - centre)
+
+
+def manipulation(
+    task: str, candidate: GraspCandidate, obj_position: np.ndarray, destination: np.ndarray, base_position: np.ndarray
+) -> list[SkillStep]:
+    """The steps after GRASP for ``task`` (LfO task names), ending with RELEASE."""
+    R, p, a = candidate.rotation, candidate.position, candidate.approach
+    toward = obj_position[:2] - base_position[:2]
+    toward = np.append(toward / (np.linalg.norm(toward) or 1.0), 0.0)
+    side = np.cross(UP, toward)
+    offset = p - obj_position
+    steps: list[SkillStep] = []
+    held_R, held_p = R, p
+    for skill in TASK_SKILLS[task]:
+        if skill == "PICK":
+            held_p = p + LIFT * UP
+            steps.append(
+                SkillStep(
+                    "PICK",
+                    {"detach_direction": UP.tolist(), "distance_m": LIFT},
+                    [Waypoint("lift", R, held_p, "closed")],
+                )
+            )
+        elif skill == "BRING":
+            target = destination + offset + LIFT * UP
+            steps.append(
+                SkillStep("BRING", {"destination_m": destination.tolist()}, [Waypoint("carry", R, target, "closed")])
+            )
+            held_p = target
+        elif skill == "PLACE":
+            above = destination + offset + LIFT * UP
+            down = destination + offset
+            steps.append(
+                SkillStep(
+                    "PLACE",
+                    {"attach_direction": (-UP).tolist(), "destination_m": destination.tolist()},
+                    [Waypoint("above destination", R, above, "closed"), Waypoint("lower", R, down, "closed")],
+                )
+            )
+            held_p = down
+        elif skill in ("ROTATE", "POUR"):
+            axis = UP if skill == "ROTATE" else side
+            centre = obj_position + LIFT * UP
+            angles = (math.radians(45), math.radians(90))
+            wps = []
+            for angle in angles:
+                rot, pos = _turn(R, held_p, axis, centre, angle)
+                wps.append(Waypoint(f"{skill.lower()} {math.degrees(angle):.0f} deg", rot, pos, "closed"))
+            steps.append(
+                SkillStep(
+                    "ROTATE",
+                    {
+                        "rotation_axis": axis.tolist(),
+                        "rotation_center_m": centre.tolist(),
+                        "angle_rad": angles[-1],
+                        "pour": skill == "POUR",
+                    },
+                    wps,
+                )
+            )
+            held_R, held_p = wps[-1].rotation, wps[-1].position
+            if skill == "POUR":  # upright again before letting go
+                held_R, held_p = R, p + LIFT * UP
+                wps.append(Waypoint("upright", held_R, held_p, "closed"))
+        elif skill == "WIPE":
+            wps = [
+                Waypoint("wipe +", R, p + WIPE_STROKE * side, "closed"),
+                Waypoint("wipe -", R, p - WIPE_STROKE * side, "closed"),
+                Waypoint("wipe end", R, p, "closed"),
+            ]
+            steps.append(SkillStep("WIPE", {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
+        elif skill == "OPEN":
+            held_p = p - LIFT * a
+            steps.append(
+                SkillStep(
+                    "OPEN",
+                    {"detach_direction": (-a).tolist(), "distance_m": LIFT},
+                    [Waypoint("pull", R, held_p, "closed")],
+                )
+            )
+    depart = -a  # back the way the hand came
+    steps.append(
+        SkillStep(
+            "RELEASE",
+            {"depart_direction": depart.tolist(), "distance_m": RETREAT},
+            [
+                Waypoint("open hand", held_R, held_p, "open"),
+                Waypoint("retreat", held_R, held_p + RETREAT * depart, "open"),
+            ],
+        )
+    )
+    return steps
+
+
+def plan_skill(
+    robot,
+    hand_map,
+    obj,
+    scene,
+    grasp_type: str,
+    task: str,
+    *,
+    backend: str = "pinocchio",
+    max_candidates: int = 16,
+    ik_budget: float = 0.02,
+) -> Plan:
+    """Plan GRASP + the task's manipulation + RELEASE for ``obj`` placed as in ``scene``."""
+    from robots.ik import solve
+
+    frame = hand_map.frame
+    if frame is None:
+        raise InputError(f"grasp map {hand_map.source} has no hand frame: it is not a robot-hand map")
+    if frame.link != robot.spec.tool_frame:
+        raise InputError(
+            f"grasp map {hand_map.source}: hand frame {frame.link!r} is not the robot's tool frame "
+            f"{robot.spec.tool_frame!r}"
+        )
+    if task not in TASK_SKILLS:
+        raise InputError(f"unknown task {task!r} (known: {', '.join(TASK_SKILLS)})")
+    grasp = hand_map[grasp_type]
+    base = np.zeros(3)
+    candidates = grasp_candidates(
+        obj, grasp, frame, scene.rotation, scene.position, base_position=base, table_height=scene.table_height
+    )
+    hand_open = {j: grasp.pregrasp[j] for j in robot.spec.hand_joints if j in grasp.pregrasp}
+    span = next((c.span for c in candidates), 0.05)
+    closed = grasp.closed(span)
+    hand_closed = {j: closed[j] for j in robot.spec.hand_joints if j in closed}
+    efforts = {j: grasp.efforts[j] for j in robot.spec.hand_joints if j in grasp.efforts}
+    flags = [] if task != "unknown" else ["unknown verb: grasp and a plain lift"]
+    if grasp.approximated:
+        flags.append(f"approximated by this hand: {grasp.approximated}")
+    rejected: list[dict] = []
+    destination = scene.destination_or_default()
+    tried = 0
+    for candidate in candidates:
+        if candidate.rejected:
+            rejected.append({"rank": candidate.rank, "candidate": candidate.label, "reason": candidate.rejected})
+            continue
+        if tried >= max_candidates:
+            break
+        tried += 1
+        closed = grasp.closed(candidate.span)
+        hand_closed = {j: closed[j] for j in robot.spec.hand_joints if j in closed}
+        grasp_wps = [
+            Waypoint("pre-grasp", candidate.rotation, candidate.pregrasp_position, "open"),
+            Waypoint("grasp", candidate.rotation, candidate.position, "closed"),
+        ]
+        steps = [
+            SkillStep("GRASP", {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, grasp_wps)
+        ]
+        steps += manipulation(task, candidate, scene.position, destination, base)
+        seed, failure = robot.home, None
+        for step in steps:
+            for wp in step.waypoints:
+                hand = hand_closed if wp.hand == "closed" and wp.name != "pre-grasp" else hand_open
+                result = solve(
+                    robot,
+                    wp.position,
+                    quat_from_matrix(wp.rotation),
+                    seed_q=seed,
+                    hand=hand,
+                    backend=backend,
+                    time_budget=ik_budget,
+                    rng=candidate.rank,
+                )
+                wp.q, wp.ik = result.q, result
+                if not result.converged:
+                    failure = (
+                        f"IK for {wp.name!r} not reached ({result.reason}; error {result.position_error:.3g} m, "
+                        f"{result.rotation_error:.3g} rad)"
+                    )
+                    break
+                seed = result.q
+            if failure:
+                break
+        if failure is None:
+            return Plan(
+                robot.name,
+                grasp_type,
+                task,
+                True,
+                candidate,
+                rejected,
+                steps,
+                hand_open,
+                hand_closed,
+                flags,
+                tried,
+                grasp.approximated,
+                efforts,
+            )
+        rejected.append({"rank": candidate.rank, "candidate": candidate.label, "reason": failure})
+    flags.append("no feasible grasp candidate")
+    return Plan(
+        robot.name,
+        grasp_type,
+        task,
+        False,
+        None,
+        rejected,
+        [],
+        hand_open,
+        hand_closed,
+        flags,
+        tried,
+        grasp.approximated,
+        efforts,
+    )

@@ -1,0 +1,131 @@
+"""Where the object is: a pose in the robot base frame, from the command line or a scene YAML.
+
+Scene YAML::
+
+    object: mug                   # optional: overrides the object named in the instruction
+    pose: [x, y, z, qw, qx, qy, qz]   # object frame in the robot base frame (m; w, x, y, z)
+    size_scale: [1, 1, 1]         # optional: stretch the catalog object along its axes
+    table_height: 0.0             # m, the support surface under the object
+    destination: [x, y, z]        # optional: where place/bring go (m)
+
+The default scene puts the object upright on a table at the robot base's height, 0.5 m in
+front of the robot and 0.05 m to its left: reachable by both sample robots from the side
+and from above.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from lfo.errors import InputError, ValidationError
+from lfo.yamlio import load_yaml_file
+
+DEFAULT_POSITION = (0.5, 0.05, 0.0)
+DEFAULT_DESTINATION_OFFSET = (0.0, -0.2, 0.0)
+
+
+@dataclass(frozen=True)
+class Scene:
+    object: str | None
+    rotation: np.ndarray  # object frame in the base frame
+    position: np.ndarray  # m
+    table_height: float
+    size_scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    destination: np.ndarray | None = None
+    source: str = "default"
+
+    @property
+    def quaternion_wxyz(self) -> list[float]:
+        from lfo.synth.geometry import quat_from_matrix
+
+        return [float(v) for v in quat_from_matrix(self.rotation)]
+
+    def destination_or_default(self) -> np.ndarray:
+        if self.destination is not None:
+            return self.destination
+        return self.position + np.asarray(DEFAULT_DESTINATION_OFFSET)
+
+
+def default_scene() -> Scene:
+    return Scene(None, np.eye(3), np.asarray(DEFAULT_POSITION, dtype=float), DEFAULT_POSITION[2])
+
+
+def _rotation_wxyz(q) -> np.ndarray:
+    w, x, y, z = q
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def pose_from_numbers(values, what: str) -> tuple[np.ndarray, np.ndarray]:
+    """(rotation, position) from 3 numbers (upright) or 7 (x y z qw qx qy qz)."""
+    values = [float(v) for v in values]
+    if len(values) not in (3, 7) or not all(math.isfinite(v) for v in values):
+        raise InputError(f"{what}: expected 'x y z' or 'x y z qw qx qy qz' (finite numbers), got {len(values)} values")
+    if len(values) == 3:
+        return np.eye(3), np.asarray(values)
+    q = np.asarray(values[3:])
+    norm = float(np.linalg.norm(q))
+    if abs(norm - 1.0) > 1e-3:
+        raise InputError(f"{what}: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
+    return _rotation_wxyz(q / norm), np.asarray(values[:3])
+
+
+def parse_pose_text(text: str, what: str = "--object-pose") -> tuple[np.ndarray, np.ndarray]:
+    try:
+        values = [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise InputError(f"{what}: {text!r} is not a list of numbers") from None
+    return pose_from_numbers(values, what)
+
+
+def scene_from_pose(text: str) -> Scene:
+    rotation, position = parse_pose_text(text)
+    return Scene(None, rotation, position, float(position[2]), source="--object-pose")
+
+
+def load_scene(path: str) -> Scene:
+    data = load_yaml_file(path)
+    if not isinstance(data, dict):
+        raise ValidationError(path, None, None, "a scene must be a mapping")
+    unknown = sorted(set(data) - {"object", "pose", "size_scale", "table_height", "destination"})
+    if unknown:
+        raise ValidationError(path, None, unknown[0], "is not a field of a scene")
+    if "pose" not in data:
+        raise ValidationError(path, None, "pose", "is missing ([x, y, z] or [x, y, z, qw, qx, qy, qz])")
+    if not isinstance(data["pose"], list):
+        raise ValidationError(path, None, "pose", "must be a list of numbers")
+    try:
+        rotation, position = pose_from_numbers(data["pose"], f"{path}, field 'pose'")
+    except (TypeError, ValueError):
+        raise ValidationError(path, None, "pose", "must be a list of numbers") from None
+    scale = data.get("size_scale", [1.0, 1.0, 1.0])
+    if not (
+        isinstance(scale, list)
+        and len(scale) == 3
+        and all(isinstance(v, (int, float)) and 0.2 <= v <= 5 for v in scale)
+    ):
+        raise ValidationError(path, None, "size_scale", "must be three factors in [0.2, 5]")
+    table = data.get("table_height", float(position[2]))
+    if not isinstance(table, (int, float)) or not math.isfinite(table):
+        raise ValidationError(path, None, "table_height", "must be a number (m)")
+    destination = data.get("destination")
+    if destination is not None:
+        if not (
+            isinstance(destination, list)
+            and len(destination) == 3
+            and all(isinstance(v, (int, float)) and math.isfinite(v) for v in destination)
+        ):
+            raise ValidationError(path, None, "destination", "must be [x, y, z] in metres")
+        destination = np.asarray(destination, dtype=float)
+    obj = data.get("object")
+    if obj is not None and not isinstance(obj, str):
+        raise ValidationError(path, None, "object", "must be an object name")
+    return Scene(obj, rotation, position, float(table), tuple(float(v) for v in scale), destination, path)

@@ -1,0 +1,143 @@
+"""Offscreen MuJoCo pictures of a robot holding a posture next to an object stand-in.
+
+The robot is drawn with its URDF collision shapes (the visual meshes are COLLADA, which
+MuJoCo cannot read), on a table, with the object's primitives at their pose.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lfo.synth.geometry import euler_matrix, quat_from_matrix, z_to
+
+TABLE_SIZE = (0.5, 0.6, 0.02)  # half sizes (m)
+
+
+class RobotRenderer:
+    def __init__(self, robot, obj, object_rotation, object_position, table_height: float, size: int = 320):
+        from lfo.synth.gl import select_backend
+
+        select_backend()
+        import mujoco
+
+        from robots.model import joint_addresses, robot_spec
+
+        spec, prefix = robot_spec(robot.spec, geometry=True)
+        world = spec.worldbody
+        spec.add_material(name="lfo_table", rgba=[0.55, 0.42, 0.3, 1])
+        spec.add_material(name="lfo_object", rgba=[0.85, 0.2, 0.2, 1])
+        for geom in spec.geoms:
+            geom.contype, geom.conaffinity, geom.group = 0, 0, 0
+            geom.rgba = [0.75, 0.75, 0.78, 1]
+        world.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=list(TABLE_SIZE),
+            material="lfo_table",
+            pos=[float(object_position[0]), float(object_position[1]), table_height - TABLE_SIZE[2]],
+            contype=0,
+            conaffinity=0,
+        )
+        world.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_PLANE,
+            size=[3, 3, 0.1],
+            rgba=[0.3, 0.32, 0.36, 1],
+            pos=[0, 0, table_height - 0.6],
+            contype=0,
+            conaffinity=0,
+        )
+        body = world.add_body(
+            name="lfo_object",
+            pos=list(map(float, object_position)),
+            quat=list(map(float, quat_from_matrix(object_rotation))),
+        )
+        for part in obj.parts:
+            kind, kwargs = _geom(part, mujoco)
+            body.add_geom(
+                type=kind, material="lfo_object", contype=0, conaffinity=0, rgba=[0.85, 0.2, 0.2, part.alpha], **kwargs
+            )
+        world.add_light(pos=[0.5, -0.5, 2.0], dir=[-0.2, 0.2, -1.0], diffuse=[0.8, 0.8, 0.8], castshadow=False)
+        spec.visual.global_.offwidth = max(size, 64)
+        spec.visual.global_.offheight = max(size, 64)
+        self.model = spec.compile()
+        self.model.vis.headlight.ambient[:] = 0.35
+        self.model.vis.headlight.diffuse[:] = 0.5
+        self.data = mujoco.MjData(self.model)
+        self.addresses = joint_addresses(self.model, robot.spec, prefix)
+        self.robot = robot
+        self.renderer = mujoco.Renderer(self.model, size, size)
+        self.camera = mujoco.MjvCamera()
+        self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+        self.camera.lookat[:] = [float(object_position[0]) * 0.6, float(object_position[1]) * 0.6, table_height + 0.25]
+        self.camera.distance, self.camera.azimuth, self.camera.elevation = 1.6, -140.0, -22.0
+        self._mj = mujoco
+
+    def render(self, q: np.ndarray) -> np.ndarray:
+        """(size, size, 3) uint8 picture of the robot at Pinocchio configuration ``q``."""
+        model = self.robot.model
+        for j in range(1, model.njoints):
+            self.data.qpos[self.addresses[model.names[j]]] = q[model.idx_qs[j]]
+        self._mj.mj_kinematics(self.model, self.data)
+        self.renderer.update_scene(self.data, camera=self.camera)
+        return self.renderer.render().copy()
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
+def _geom(part, mujoco):
+    if part.kind in ("cylinder", "capsule"):
+        a, b = np.array(part.fromto[:3]), np.array(part.fromto[3:])
+        kind = mujoco.mjtGeom.mjGEOM_CYLINDER if part.kind == "cylinder" else mujoco.mjtGeom.mjGEOM_CAPSULE
+        return kind, {
+            "size": [part.radius, float(np.linalg.norm(b - a) / 2), 0.0],
+            "pos": list((a + b) / 2),
+            "quat": list(quat_from_matrix(z_to(b - a))),
+        }
+    if part.kind == "sphere":
+        return mujoco.mjtGeom.mjGEOM_SPHERE, {"size": [part.radius, 0, 0], "pos": list(part.pos)}
+    kind = mujoco.mjtGeom.mjGEOM_BOX if part.kind == "box" else mujoco.mjtGeom.mjGEOM_ELLIPSOID
+    return kind, {
+        "size": list(part.half),
+        "pos": list(part.pos),
+        "quat": list(quat_from_matrix(euler_matrix(part.euler))),
+    }
+
+
+def render_record(record: dict, out, size: int = 320):
+    """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled."""
+    import io
+
+    from PIL import Image, ImageDraw
+
+    from grasp_map.catalog import default_catalog
+    from lfo.atomic import write_atomic
+    from lfo.errors import InputError
+    from lfo.skill.scene import pose_from_numbers
+    from lfo.skill.teach import generic_object
+    from robots.model import load_robot
+
+    robot = load_robot(record["robot"]["name"])
+    obj_info = record["object"]
+    catalog = default_catalog()
+    obj = catalog[obj_info["key"]] if obj_info["key"] in catalog else generic_object(obj_info["key"])
+    pose = obj_info["pose"]
+    rotation, position = pose_from_numbers(pose["position"] + pose["quaternion_wxyz"], "object pose")
+    grasp = next((s for s in record["skills"] if s["skill"] == "GRASP"), None)
+    if grasp is None:
+        raise InputError("the record has no feasible grasp to render")
+    waypoints = grasp["waypoints"] + [record["skills"][-1]["waypoints"][0]]
+    renderer = RobotRenderer(robot, obj, rotation, position, obj_info["table_height_m"], size)
+    try:
+        panels = []
+        for wp in waypoints:
+            image = Image.fromarray(renderer.render(np.asarray(wp["q"])))
+            ImageDraw.Draw(image).text((6, 6), f"{robot.name}: {wp['name']}", fill=(255, 255, 255))
+            panels.append(image)
+    finally:
+        renderer.close()
+    sheet = Image.new("RGB", (size * len(panels), size))
+    for i, panel in enumerate(panels):
+        sheet.paste(panel, (i * size, 0))
+    buffer = io.BytesIO()
+    sheet.save(buffer, format="PNG")
+    return write_atomic(out, buffer.getvalue())

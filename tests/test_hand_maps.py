@@ -1,0 +1,80 @@
+"""Grasp maps: every grasp type of every hand, postures inside the joint limits."""
+
+import pytest
+
+from grasp_map.hand_map import load_hand_map, shipped_hand_map
+from lfo.errors import ValidationError
+from lfo.taxonomy import default_taxonomy
+from robots.model import load_robot
+
+HANDS = {"panda_gripper": "panda", "allegro_right": "ur5_allegro"}
+
+
+@pytest.mark.parametrize("hand", ["panda_gripper", "allegro_right", "myohand_right"])
+def test_every_grasp_type_is_mapped(hand):
+    assert set(shipped_hand_map(hand).grasps) == set(default_taxonomy().ids)
+
+
+@pytest.mark.parametrize("hand, robot", sorted(HANDS.items()))
+def test_robot_hand_postures_are_inside_the_joint_limits(hand, robot):
+    hmap, r = shipped_hand_map(hand), load_robot(robot)
+    assert hmap.frame.link == r.spec.tool_frame and set(hmap.joints) == set(r.spec.hand_joints)
+    for gid, posture in hmap.grasps.items():
+        lo, hi = posture.aperture
+        for name, values in [
+            ("pregrasp", posture.pregrasp),
+            ("closed small", posture.closed(lo)),
+            ("closed large", posture.closed(hi)),
+        ]:
+            q = r.with_hand(r.home, values)
+            assert r.in_limits(q), (gid, name)
+
+
+def test_human_hand_postures_are_inside_the_myohand_limits():
+    import mujoco
+    import myo_sim
+
+    model, _ = myo_sim.load("myohand")
+    limits = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j): model.jnt_range[j] for j in range(model.njnt)}
+    for gid, posture in shipped_hand_map("myohand_right").grasps.items():
+        for values in (posture.closed(posture.aperture[0]), posture.closed(posture.aperture[1])):
+            for joint, value in values.items():
+                lo, hi = limits[joint]
+                assert lo - 1e-9 <= value <= hi + 1e-9, (gid, joint, value)
+        for joint, (lo, hi) in posture.wrist.items():
+            assert limits[joint][0] <= lo <= hi <= limits[joint][1] + 1e-6
+
+
+def test_gripper_aperture_follows_the_object_size():
+    posture = shipped_hand_map("panda_gripper")["medium_wrap"]
+    assert posture.closed(0.05) == {"panda_finger_joint1": 0.025, "panda_finger_joint2": 0.025}
+    assert posture.closed(0.2)["panda_finger_joint1"] == 0.04  # clamped at the widest opening
+    assert posture.efforts["panda_finger_joint1"] == 20.0
+
+
+def test_approximations_are_declared():
+    gripper = shipped_hand_map("panda_gripper")
+    assert gripper["prismatic_2_finger"].approximated is None
+    assert all(gripper[g].approximated for g in default_taxonomy().ids if g != "prismatic_2_finger")
+    assert "little" not in {f for p in shipped_hand_map("allegro_right").grasps.values() for f in p.fingers}
+
+
+@pytest.mark.parametrize(
+    "old, new, where",
+    [
+        ("contact: pads", "contact: fingertips", "field 'contact'"),
+        ("aperture: [0.0, 0.08]", "aperture: [0.08, 0.0]", "field 'aperture'"),
+        ("grasp: {panda_finger_joint1: 0.0, panda_finger_joint2: 0.0}", "grasp: {wrist: 0.0}", "field 'grasp.wrist'"),
+        ("normal: [0, 0, 1]", "normal: [0, 0, 2]", "field 'frame.normal'"),
+    ],
+)
+def test_bad_maps_name_file_entry_and_field(tmp_path, old, new, where):
+    from importlib import resources
+
+    text = resources.files("grasp_map").joinpath("data", "hands", "panda_gripper.yaml").read_text()
+    assert old in text
+    path = tmp_path / "map.yaml"
+    path.write_text(text.replace(old, new, 1))
+    with pytest.raises(ValidationError) as err:
+        load_hand_map(path)
+    assert str(path) in str(err.value) and where in str(err.value)

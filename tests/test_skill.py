@@ -1,0 +1,269 @@
+"""From demonstration to skill: planning, records, exporters, the teach/export/render/check-map commands."""
+
+import csv
+import json
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from PIL import Image
+
+from grasp_map.catalog import default_catalog
+from grasp_map.hand_map import shipped_hand_map
+from lfo.affordance import AffordanceDB
+from lfo.errors import InputError, ValidationError
+from lfo.skill.export import export
+from lfo.skill.plan import plan_skill
+from lfo.skill.record import load_record, save_record
+from lfo.skill.scene import default_scene, load_scene, scene_from_pose
+from lfo.skill.teach import Teacher
+from robots.model import load_robot
+
+from conftest import run_lfo
+
+
+@pytest.fixture(scope="module")
+def teacher():
+    return Teacher(AffordanceDB.shipped())
+
+
+@pytest.fixture(scope="module")
+def image(tmp_path_factory):
+    path = tmp_path_factory.mktemp("img") / "hand.png"
+    rng = np.random.default_rng(0)
+    Image.fromarray(rng.integers(0, 255, (96, 96, 3), dtype=np.uint8)).save(path)
+    return str(path)
+
+
+@pytest.mark.parametrize("robot", ["panda", "ur5_allegro"])
+@pytest.mark.parametrize(
+    "instruction",
+    [
+        "Pick up the apple",
+        "Put the mug on the plate",
+        "Pour from the pitcher",
+        "Wipe the table with the sponge",
+        "Rotate the chip can",
+    ],
+)
+def test_recorded_poses_are_reached_by_the_recorded_solutions(teacher, image, robot, instruction):
+    result = teacher.teach(image, instruction, robot, default_scene())
+    record = result.record
+    assert result.feasible and record["skills"][0]["skill"] == "GRASP" and record["skills"][-1]["skill"] == "RELEASE"
+    r = load_robot(robot)
+    for skill in record["skills"]:
+        for wp in skill["waypoints"]:
+            R, p = r.fk(np.asarray(wp["q"]))
+            np.testing.assert_allclose(p, wp["pose"]["position"], atol=2e-5)
+            w, x, y, z = wp["pose"]["quaternion_wxyz"]
+            assert np.linalg.norm(pin.log3(R.T @ pin.Quaternion(w, x, y, z).toRotationMatrix())) < 2e-5
+            assert r.in_limits(np.asarray(wp["q"])) and wp["ik"]["converged"]
+    grasp = record["skills"][0]
+    pre, at = np.asarray(grasp["pregrasp_pose"]["position"]), np.asarray(grasp["grasp_pose"]["position"])
+    np.testing.assert_allclose(at - pre, grasp["standoff_m"] * np.asarray(grasp["approach_direction"]), atol=1e-5)
+
+
+def test_task_becomes_the_right_skills(teacher, image):
+    skills = {}
+    for text in (
+        "Pick up the apple",
+        "Put the mug on the plate",
+        "Pour from the pitcher",
+        "Wipe the table with the sponge",
+        "Grab the banana",
+        "Squeeze the banana",
+    ):
+        record = teacher.teach(image, text, "panda", default_scene()).record
+        skills[text] = [s["skill"] for s in record["skills"]]
+    assert skills["Pick up the apple"] == ["GRASP", "PICK", "RELEASE"]
+    assert skills["Put the mug on the plate"] == ["GRASP", "PICK", "PLACE", "RELEASE"]
+    assert skills["Pour from the pitcher"] == ["GRASP", "PICK", "ROTATE", "RELEASE"]
+    assert skills["Wipe the table with the sponge"] == ["GRASP", "WIPE", "RELEASE"]
+    assert skills["Grab the banana"] == ["GRASP", "RELEASE"]
+    assert skills["Squeeze the banana"] == ["GRASP", "PICK", "RELEASE"]
+
+
+def test_unknown_object_falls_back_to_cnn_only_and_says_so(teacher, image):
+    record = teacher.teach(image, "Pick up the teapot", "panda", default_scene()).record
+    assert record["recognition"]["method"] == "cnn" and "no_affordance_match" in record["recognition"]["flags"]
+    assert any("not in the object catalog" in f for f in record["flags"])
+    assert "no_affordance_match" in record["flags"]
+
+
+def test_records_round_trip_yaml_and_json(teacher, image, tmp_path):
+    record = teacher.teach(image, "Put the mug on the plate", "ur5_allegro", default_scene()).record
+    for name in ("r.yaml", "r.json"):
+        path = save_record(record, tmp_path / name)
+        assert load_record(path) == json.loads(json.dumps(record))
+    assert record["quaternion_order"] == "wxyz" and record["units"]["length"] == "m"
+    assert len(record["demonstration"]["image"]["sha256"]) == 64
+
+
+def test_invalid_records_report_the_first_problem(teacher, image, tmp_path):
+    record = teacher.teach(image, "Pick up the apple", "panda", default_scene()).record
+    broken = json.loads(json.dumps(record))
+    del broken["skills"][0]["grasp_pose"]
+    with pytest.raises(ValidationError, match=r"field 'skills\[0\]': 'grasp_pose' is a required property"):
+        save_record(broken, tmp_path / "x.yaml")
+    assert not (tmp_path / "x.yaml").exists()
+    broken = json.loads(json.dumps(record))
+    broken["skills"][1]["waypoints"][0]["pose"]["quaternion_wxyz"] = [1, 0, 0]
+    (tmp_path / "y.json").write_text(json.dumps(broken))
+    with pytest.raises(ValidationError, match=r"skills\[1\]\.waypoints\[0\]\.pose\.quaternion_wxyz"):
+        load_record(tmp_path / "y.json")
+    (tmp_path / "z.yaml").write_text("format: lfo-skill-record\n")
+    with pytest.raises(ValidationError, match="is a required property"):
+        load_record(tmp_path / "z.yaml")
+
+
+def test_exporters_have_the_required_fields(teacher, image):
+    record = teacher.teach(image, "Put the mug on the plate", "panda", default_scene()).record
+    ites = json.loads(export(record, "ites"))
+    tasks = [t["_task"] for t in ites["task_models"]]
+    assert tasks == ["GRASP", "PTG11", "PTG13", "RELEASE", "END"]
+    grasp = ites["task_models"][0]
+    for key in (
+        "hand_laterality",
+        "approach_direction",
+        "prepre_grasp_position",
+        "grasp_type",
+        "target_object_name",
+        "object_upright_direction",
+        "start_position",
+        "end_position",
+    ):
+        assert set(grasp[key]) == {
+            "value",
+            "source",
+            "inheritable_entry",
+            "default",
+            "coordinate_system",
+            "type",
+            "description",
+            "filled_by_daemon",
+        }
+    assert grasp["grasp_type"]["value"] in ("power", "precision", "hook")
+    assert ites["task_models"][2]["attach_direction"]["value"] == [0.0, 0.0, -1.0]
+    tree = json.loads(export(record, "tasqsym"))
+    nodes = tree["root"]["BehaviorTree"]["Tree"][0]["Sequence"]
+    assert [n["Node"] for n in nodes][:2] == ["GRASP", "PICK"] and nodes[-1]["Node"] == "RELEASE"
+    assert {"@grasp_type", "@hand_laterality", "@target", "@approach_direction", "@context"} <= set(nodes[0])
+    import yaml
+
+    moveit = yaml.safe_load(export(record, "moveit"))[0]
+    for key in ("pre_grasp_posture", "grasp_posture", "grasp_pose", "pre_grasp_approach", "post_grasp_retreat"):
+        assert key in moveit
+    q = moveit["grasp_pose"]["pose"]["orientation"]
+    assert abs(q["x"] ** 2 + q["y"] ** 2 + q["z"] ** 2 + q["w"] ** 2 - 1) < 1e-6
+    assert moveit["pre_grasp_approach"]["desired_distance"] == 0.15
+    with pytest.raises(InputError, match="unknown export format"):
+        export(record, "urdf")
+
+
+def test_scenes(tmp_path):
+    s = scene_from_pose("0.4 0.1 0.02")
+    assert np.allclose(s.rotation, np.eye(3)) and s.table_height == 0.02
+    s = scene_from_pose("0.4 0.1 0.02 0 0 0 1")
+    assert np.allclose(s.rotation, np.diag([-1, -1, 1]))
+    for bad, message in [
+        ("0.4 0.1", "expected"),
+        ("0.4 0.1 nan", "finite"),
+        ("0.4 0.1 0 2 0 0 0", "norm"),
+        ("a b c", "not a list"),
+    ]:
+        with pytest.raises(InputError, match=message):
+            scene_from_pose(bad)
+    path = tmp_path / "scene.yaml"
+    path.write_text("object: mug\npose: [0.45, -0.1, 0.05]\ntable_height: 0.05\ndestination: [0.4, 0.2, 0.05]\n")
+    scene = load_scene(str(path))
+    assert scene.object == "mug" and scene.destination.tolist() == [0.4, 0.2, 0.05]
+    path.write_text("pose: [0.45, -0.1]\n")
+    with pytest.raises(InputError, match="pose"):
+        load_scene(str(path))
+    path.write_text("pose: [0.4, 0, 0]\ncolour: red\n")
+    with pytest.raises(ValidationError, match="field 'colour'"):
+        load_scene(str(path))
+
+
+def test_unreachable_object_is_infeasible_with_reasons():
+    robot = load_robot("panda")
+    far = scene_from_pose("2.0 0.0 0.0")
+    plan = plan_skill(robot, shipped_hand_map("panda_gripper"), default_catalog()["apple"], far, "power_sphere", "pick")
+    assert not plan.feasible and plan.rejected and all("IK" in r["reason"] for r in plan.rejected)
+    assert "no feasible grasp candidate" in plan.flags
+
+
+def test_cli_teach_export_render(tmp_path, image):
+    record = tmp_path / "rec.yaml"
+    r = run_lfo(
+        "teach",
+        "--image",
+        image,
+        "--instruction",
+        "Please pick up the red apple",
+        "--robot",
+        "ur5_allegro",
+        "-o",
+        str(record),
+    )
+    assert r.returncode == 0, r.stderr
+    assert "grasp type:" in r.stdout and "feasible" in r.stdout and record.exists()
+    for fmt in ("ites", "tasqsym", "moveit"):
+        out = tmp_path / f"rec.{fmt}"
+        r = run_lfo("export", str(record), "--format", fmt, "-o", str(out))
+        assert r.returncode == 0 and out.stat().st_size > 100, r.stderr
+    png = tmp_path / "rec.png"
+    r = run_lfo("render", str(record), "-o", str(png), "--size", "96")
+    assert r.returncode == 0 and Image.open(png).size == (3 * 96, 96), r.stderr
+    for args, code, message in [
+        (["--instruction", "Pick up the apple", "--robot", "kuka"], 3, "unknown robot"),
+        (["--instruction", "Pick up the apple", "--object-pose", "1 2"], 2, "--object-pose"),
+        (["--image", str(tmp_path / "none.png"), "--instruction", "Pick up the apple"], 3, "not a file"),
+        (["--instruction", "Pick up the apple", "--object-pose", "3 0 0"], 4, "NOT feasible"),
+        (["--instruction", ""], 2, "--instruction"),
+    ]:
+        r = run_lfo("teach", *args)
+        assert r.returncode == code and message in (r.stderr + r.stdout) and "Traceback" not in r.stderr, (
+            args,
+            r.stderr,
+        )
+
+
+def test_cli_teach_batch_survives_a_corrupt_image_and_resumes(tmp_path, image):
+    manifest = tmp_path / "demos.csv"
+    broken = tmp_path / "broken.png"
+    broken.write_text("not an image")
+    with manifest.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["image", "instruction"])
+        w.writerow([image, "Pick up the apple"])
+        w.writerow([str(broken), "Pick up the mug"])
+        w.writerow([image, "Put the banana on the plate"])
+    out = tmp_path / "out"
+    r = run_lfo("teach", "--batch", str(manifest), "-o", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert (summary["done"], summary["failed"]) == (2, 1)
+    assert "not an image" in summary["items"][1]["error"]
+    r = run_lfo("teach", "--batch", str(manifest), "-o", str(out), "--json")
+    again = json.loads(r.stdout)
+    assert again["redone"] == 1 and [i.get("skipped", False) for i in again["items"]] == [True, False, True]
+
+
+def test_cli_check_map(tmp_path):
+    r = run_lfo("check-map", "--robot", "panda", "--objects", "apple,gelatin_box", "-o", str(tmp_path), "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    pairs = {(p["object"], p["grasp_type"]): p for p in d["pairs"]}
+    assert pairs[("apple", "power_sphere")]["feasible"] and pairs[("apple", "power_sphere")]["aperture_margin_m"] > 0
+    assert not pairs[("gelatin_box", "power_disk")]["feasible"]
+    assert "aperture" in pairs[("gelatin_box", "power_disk")]["reason"]
+    assert (tmp_path / "check.json").exists() and Image.open(tmp_path / "check.png").size[0] > 0
+
+
+def test_cli_demo(tmp_path):
+    r = run_lfo("demo", "--out", str(tmp_path / "demo"))
+    assert r.returncode == 0, r.stderr
+    for name in ("demonstration.png", "panda.yaml", "ur5_allegro.yaml", "panda.ites.json", "ur5_allegro.png"):
+        assert (tmp_path / "demo" / name).exists(), name
+    assert "power_sphere" in r.stdout

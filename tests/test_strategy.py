@@ -1,0 +1,61 @@
+"""The hand-agnostic grasp strategy: candidates, approaches, pre-grasp standoff."""
+
+import numpy as np
+import pytest
+
+from grasp_map.catalog import default_catalog
+from grasp_map.hand_map import shipped_hand_map
+from grasp_map.strategy import STANDOFF, grasp_candidates
+
+CAT = default_catalog()
+POSITION = np.array([0.5, 0.05, 0.0])
+
+
+def _candidates(obj, grasp, hand="allegro_right", rotation=None):
+    hmap = shipped_hand_map(hand)
+    rotation = np.eye(3) if rotation is None else rotation
+    return grasp_candidates(CAT[obj], hmap[grasp], hmap.frame, rotation, POSITION, table_height=0.0)
+
+
+@pytest.mark.parametrize(
+    "obj, grasp",
+    [
+        ("chip_can", "large_diameter"),
+        ("apple", "power_sphere"),
+        ("fork", "tripod"),
+        ("plate", "extension_type"),
+        ("mug", "precision_sphere"),
+    ],
+)
+def test_pregrasp_is_the_standoff_back_along_the_approach(obj, grasp):
+    for c in _candidates(obj, grasp):
+        np.testing.assert_allclose(c.position - c.pregrasp_position, STANDOFF * c.approach, atol=1e-12)
+        assert abs(np.linalg.norm(c.approach) - 1.0) < 1e-12
+        assert np.allclose(c.rotation @ c.rotation.T, np.eye(3), atol=1e-12)
+
+
+def test_approach_directions_follow_the_grasp_type():
+    wrap = [c for c in _candidates("chip_can", "large_diameter") if not c.rejected][0]
+    assert abs(wrap.approach[2]) < 1e-9  # from the side, across the long (upright) axis
+    sphere = [c for c in _candidates("apple", "power_sphere") if not c.rejected][0]
+    np.testing.assert_allclose(sphere.approach, [0, 0, -1], atol=1e-9)  # top-down on a small object
+    pinch = [c for c in _candidates("fork", "prismatic_2_finger") if not c.rejected][0]
+    assert pinch.approach[2] < -0.99  # top-down on a thin tool
+    rim = [c for c in _candidates("plate", "extension_type") if not c.rejected][0]
+    assert rim.grip == "rim" and abs(rim.approach[2]) < 1e-9  # at the rim, toward the plate's centre
+
+
+def test_best_candidate_comes_from_the_robots_side():
+    best = [c for c in _candidates("chip_can", "large_diameter") if not c.rejected][0]
+    toward = POSITION[:2] / np.linalg.norm(POSITION[:2])
+    assert best.approach[:2] @ toward > 0.9
+
+
+def test_infeasible_candidates_say_why():
+    upside_down = np.diag([1.0, -1.0, -1.0])
+    under = _candidates("apple", "power_sphere", rotation=upside_down)
+    assert any(c.rejected == "approach from below the object's support" for c in under)
+    big = _candidates("gelatin_box", "power_disk", hand="panda_gripper")
+    assert all(c.rejected and "exceeds the hand's aperture" in c.rejected for c in big)
+    ranks = [c.rank for c in _candidates("mug", "large_diameter")]
+    assert ranks == list(range(len(ranks)))

@@ -10,6 +10,10 @@ import yaml
 
 from lfo.errors import InputError, NotFoundError
 
+# libyaml's C loader and dumper when PyYAML has them (several times faster), else Python's.
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
 
 def load_yaml_file(path: str | Path) -> Any:
     """Parse a user YAML file; missing, unreadable or malformed files raise a one-line error."""
@@ -29,7 +33,7 @@ def load_yaml_file(path: str | Path) -> Any:
 
 def parse_yaml(text: str, source: str) -> Any:
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
@@ -44,4 +48,4 @@ def load_package_yaml(package: str, name: str) -> Any:
 
 
 def dump_yaml(data: Any) -> str:
-    return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, default_flow_style=False)
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True, default_flow_style=False)

@@ -21,6 +21,7 @@ def load_image(path: str | Path, size: int) -> np.ndarray:
         raise InputError(f"image {path}: is a directory, expected an image file")
     try:
         with Image.open(path) as im:
+            im.draft("RGB", (size, size))  # JPEG: decode at the smallest scale still >= size (much faster)
             im = ImageOps.exif_transpose(im)
             im = im.convert("RGB").resize((size, size), Image.Resampling.BILINEAR)
             return np.asarray(im, dtype=np.uint8).copy()

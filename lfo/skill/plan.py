@@ -159,7 +159,7 @@ def manipulation(
                     [Waypoint("pull", R, held_p, "closed")],
                 )
             )
-    depart = -a  # back the way the hand came
+    depart = -(held_R @ R.T @ a)  # back the way the hand came, turned with the hand
     steps.append(
         SkillStep(
             "RELEASE",

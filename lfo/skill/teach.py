@@ -8,7 +8,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from grasp_map.catalog import Grip, ObjectSpec, Part
-from lfo.errors import InputError
 
 GENERIC_SIZE = 0.06  # m, the box that stands in for an object the catalog does not know
 
@@ -174,7 +173,3 @@ def summary_lines(t: Teaching) -> list[str]:
         lines.append(f"  flag: {flag}")
     return lines
 
-
-def check_inputs(image: str | None, instruction: str) -> None:
-    if not instruction or not instruction.strip():
-        raise InputError("--instruction is empty")

@@ -47,27 +47,13 @@ def register(commands) -> None:
 
 
 def run_train(args) -> int:
-    from lfo.datasets import scan_dataset
     from lfo.errors import InputError
-    from lfo.recognition.data import classes_of, per_type_subset, prior_of, train_valid
-    from lfo.recognition.train import TrainConfig, load_set, train
-    from lfo.taxonomy import default_taxonomy
+    from lfo.recognition.train import TrainConfig, train_on_dataset
 
     if not 32 <= args.size <= 512:
         raise InputError(f"--size must be in [32, 512] pixels, got {args.size}")
     if args.epochs < 1 or args.batch < 1 or args.patience < 1 or not args.lr > 0:
         raise InputError("--epochs, --batch and --patience must be at least 1 and --lr positive")
-    tax = default_taxonomy()
-    found = scan_dataset(args.dataset, tax)
-    train_items, valid_items = train_valid(found.items, seed=args.seed)
-    if args.per_type:
-        train_items = per_type_subset(train_items, args.per_type, seed=args.seed)
-    classes = classes_of(train_items, tax)
-    progress = not args.quiet
-    train_set = load_set(train_items, classes, args.size, progress, "load train")
-    valid_set = load_set(valid_items, classes, args.size, progress, "load valid")
-    for path, why in (train_set.skipped + valid_set.skipped)[:20]:
-        print(f"lfo: skipped {path}: {why}", file=sys.stderr)
     config = TrainConfig(
         backbone=args.backbone,
         input_size=args.size,
@@ -81,9 +67,10 @@ def run_train(args) -> int:
         weights=args.weights,
         flip=not args.no_flip,
     )
-    recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), config, progress)
-    recognizer.metrics["dataset"] = str(args.dataset)
-    recognizer.metrics["skipped"] = len(train_set.skipped) + len(valid_set.skipped)
+    recognizer, skipped = train_on_dataset(args.dataset, config, per_type=args.per_type, progress=not args.quiet)
+    for path, why in skipped[:20]:
+        print(f"lfo: skipped {path}: {why}", file=sys.stderr)
+    classes = recognizer.classes
     path = recognizer.save(args.output, half=args.half)
     m = recognizer.metrics
     print(

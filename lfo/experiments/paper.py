@@ -92,11 +92,8 @@ def ensure_set(set_name: str, per_pair: int, config: ExperimentConfig) -> Path:
 
 def ensure_model(set_name: str, per_pair: int, config: ExperimentConfig, per_type: int | None = None):
     """The CNN trained on ``set_name`` (cached in the data folder by its arguments)."""
-    from lfo.datasets import scan_dataset
-    from lfo.recognition.data import classes_of, per_type_subset, prior_of, train_valid
     from lfo.recognition.recognizer import Recognizer
-    from lfo.recognition.train import TrainConfig, load_set, train
-    from lfo.taxonomy import default_taxonomy
+    from lfo.recognition.train import TrainConfig, train_on_dataset
 
     if config.model and per_type is None:
         return Recognizer.load(config.model)
@@ -115,16 +112,7 @@ def ensure_model(set_name: str, per_pair: int, config: ExperimentConfig, per_typ
     path = config.data_dir / "models" / f"{set_name}_{per_type or 'all'}_{key[:10]}.pt"
     if path.exists():
         return Recognizer.load(path)
-    tax = default_taxonomy()
-    items = scan_dataset(manifest, tax).items
-    train_items, valid_items = train_valid(items, seed=config.seed)
-    if per_type is not None:
-        train_items = per_type_subset(train_items, per_type, seed=config.seed)
-    classes = classes_of(train_items, tax)
-    train_set = load_set(train_items, classes, config.size, config.progress, f"load {set_name} train")
-    valid_set = load_set(valid_items, classes, config.size, config.progress, f"load {set_name} valid")
-    recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), recipe, config.progress)
-    recognizer.metrics["dataset"] = str(manifest)
+    recognizer, _ = train_on_dataset(manifest, recipe, per_type=per_type, progress=config.progress, label=set_name)
     path.parent.mkdir(parents=True, exist_ok=True)
     recognizer.save(path)
     recognizer.source = str(path)

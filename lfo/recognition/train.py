@@ -229,3 +229,28 @@ def train(
         "history": history,
     }
     return recognizer
+
+
+def train_on_dataset(
+    dataset, config: TrainConfig, *, per_type: int | None = None, progress: bool = True, label: str = ""
+) -> tuple[Recognizer, list[tuple[str, str]]]:
+    """Train on a labelled dataset (manifest or folders): its train/valid split (or a seeded
+    hold-out), at most ``per_type`` training images per grasp type. Returns the recognizer
+    and the files that could not be read."""
+    from lfo.datasets import scan_dataset
+    from lfo.recognition.data import classes_of, per_type_subset, prior_of, train_valid
+    from lfo.taxonomy import default_taxonomy
+
+    tax = default_taxonomy()
+    train_items, valid_items = train_valid(scan_dataset(dataset, tax).items, seed=config.seed)
+    if per_type is not None:
+        train_items = per_type_subset(train_items, per_type, seed=config.seed)
+    classes = classes_of(train_items, tax)
+    prefix = f"{label} " if label else ""
+    train_set = load_set(train_items, classes, config.input_size, progress, f"load {prefix}train")
+    valid_set = load_set(valid_items, classes, config.input_size, progress, f"load {prefix}valid")
+    recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), config, progress)
+    skipped = list(train_set.skipped + valid_set.skipped)
+    recognizer.metrics["dataset"] = str(dataset)
+    recognizer.metrics["skipped"] = len(skipped)
+    return recognizer, skipped

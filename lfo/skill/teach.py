@@ -172,4 +172,3 @@ def summary_lines(t: Teaching) -> list[str]:
     for flag in rec["flags"]:
         lines.append(f"  flag: {flag}")
     return lines
-

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lfo.errors import InputError
+from lfo.synth.geometry import matrix_from_quat
 
 BACKENDS = ("pinocchio", "mink")
 TOLERANCE = 1e-5  # pose error norm (log6: m and rad mixed), the TRAC-IK criterion
@@ -81,17 +82,6 @@ def check_target(position, quaternion_wxyz, *, warn=None) -> tuple[np.ndarray, n
     return p, q / norm
 
 
-def _rotation(q_wxyz: np.ndarray) -> np.ndarray:
-    w, x, y, z = q_wxyz
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-
-
 def solve(
     robot,
     position,
@@ -126,7 +116,9 @@ def solve(
         seed = np.minimum(np.maximum(seed, robot.lower), robot.upper)
     if hand:
         seed = robot.with_hand(seed, hand)
-    return _solver(robot, fid, backend).solve(p, _rotation(quat), seed, tolerance, time_budget, max_restarts, rng)
+    return _solver(robot, fid, backend).solve(
+        p, matrix_from_quat(quat), seed, tolerance, time_budget, max_restarts, rng
+    )
 
 
 _solvers: dict[tuple, object] = {}

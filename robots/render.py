@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lfo.synth.geometry import euler_matrix, quat_from_matrix, z_to
+from lfo.synth.geometry import part_placement, quat_from_matrix
 
 TABLE_SIZE = (0.5, 0.6, 0.02)  # half sizes (m)
 
@@ -85,22 +85,9 @@ class RobotRenderer:
 
 
 def _geom(part, mujoco):
-    if part.kind in ("cylinder", "capsule"):
-        a, b = np.array(part.fromto[:3]), np.array(part.fromto[3:])
-        kind = mujoco.mjtGeom.mjGEOM_CYLINDER if part.kind == "cylinder" else mujoco.mjtGeom.mjGEOM_CAPSULE
-        return kind, {
-            "size": [part.radius, float(np.linalg.norm(b - a) / 2), 0.0],
-            "pos": list((a + b) / 2),
-            "quat": list(quat_from_matrix(z_to(b - a))),
-        }
-    if part.kind == "sphere":
-        return mujoco.mjtGeom.mjGEOM_SPHERE, {"size": [part.radius, 0, 0], "pos": list(part.pos)}
-    kind = mujoco.mjtGeom.mjGEOM_BOX if part.kind == "box" else mujoco.mjtGeom.mjGEOM_ELLIPSOID
-    return kind, {
-        "size": list(part.half),
-        "pos": list(part.pos),
-        "quat": list(quat_from_matrix(euler_matrix(part.euler))),
-    }
+    size, pos, rot = part_placement(part)
+    kind = getattr(mujoco.mjtGeom, f"mjGEOM_{part.kind.upper()}")
+    return kind, {"size": size, "pos": list(pos), "quat": list(quat_from_matrix(rot))}
 
 
 def render_record(record: dict, out, size: int = 320):

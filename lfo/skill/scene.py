@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfo.errors import InputError, ValidationError
+from lfo.synth.geometry import matrix_from_quat
 from lfo.yamlio import load_yaml_file
 
 DEFAULT_POSITION = (0.5, 0.05, 0.0)
@@ -53,17 +54,6 @@ def default_scene() -> Scene:
     return Scene(None, np.eye(3), np.asarray(DEFAULT_POSITION, dtype=float), DEFAULT_POSITION[2])
 
 
-def _rotation_wxyz(q) -> np.ndarray:
-    w, x, y, z = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-
-
 def pose_from_numbers(values, what: str) -> tuple[np.ndarray, np.ndarray]:
     """(rotation, position) from 3 numbers (upright) or 7 (x y z qw qx qy qz)."""
     values = [float(v) for v in values]
@@ -75,7 +65,7 @@ def pose_from_numbers(values, what: str) -> tuple[np.ndarray, np.ndarray]:
     norm = float(np.linalg.norm(q))
     if abs(norm - 1.0) > 1e-3:
         raise InputError(f"{what}: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
-    return _rotation_wxyz(q / norm), np.asarray(values[:3])
+    return matrix_from_quat(q / norm), np.asarray(values[:3])
 
 
 def parse_pose_text(text: str, what: str = "--object-pose") -> tuple[np.ndarray, np.ndarray]:

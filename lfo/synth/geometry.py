@@ -18,6 +18,28 @@ def quat_from_matrix(R: np.ndarray) -> np.ndarray:
     return q / np.linalg.norm(q)
 
 
+def matrix_from_quat(q_wxyz) -> np.ndarray:
+    """Unit quaternion (w, x, y, z) -> rotation matrix."""
+    w, x, y, z = q_wxyz
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def part_placement(part) -> tuple[list[float], np.ndarray, np.ndarray]:
+    """(MuJoCo size, position, rotation) of a :class:`grasp_map.catalog.Part` in its object frame."""
+    if part.kind in ("cylinder", "capsule"):
+        a, b = np.array(part.fromto[:3]), np.array(part.fromto[3:])
+        return [part.radius, float(np.linalg.norm(b - a) / 2), 0.0], (a + b) / 2, z_to(b - a)
+    if part.kind == "sphere":
+        return [part.radius, 0.0, 0.0], np.array(part.pos), np.eye(3)
+    return list(part.half), np.array(part.pos), euler_matrix(part.euler)
+
+
 def z_to(direction: np.ndarray) -> np.ndarray:
     """A rotation matrix whose z axis is ``direction``."""
     z = np.asarray(direction, dtype=float)

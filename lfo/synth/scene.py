@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfo.synth.geometry import euler_matrix, quat_from_matrix, z_to
+from lfo.synth.geometry import part_placement, quat_from_matrix, z_to
 from lfo.synth.gl import select_backend
 from lfo.synth.textures import NAMES as TEXTURES
 from lfo.synth.textures import texture
@@ -255,21 +255,8 @@ class HandScene:
                 continue
             part = parts[i]
             m.geom_group[geom] = SHOWN_GROUP
-            if part.kind in ("cylinder", "capsule"):
-                a, b = np.array(part.fromto[:3]), np.array(part.fromto[3:])
-                pos, rot = (a + b) / 2, z_to(b - a)
-                size = [part.radius, np.linalg.norm(b - a) / 2, 0.0]
-            elif part.kind == "sphere":
-                pos, rot, size = np.array(part.pos), np.eye(3), [part.radius, 0.0, 0.0]
-            else:
-                pos, rot, size = np.array(part.pos), euler_matrix(part.euler), list(part.half)
-            kind = {
-                "sphere": mj.mjtGeom.mjGEOM_SPHERE,
-                "box": mj.mjtGeom.mjGEOM_BOX,
-                "ellipsoid": mj.mjtGeom.mjGEOM_ELLIPSOID,
-                "cylinder": mj.mjtGeom.mjGEOM_CYLINDER,
-                "capsule": mj.mjtGeom.mjGEOM_CAPSULE,
-            }[part.kind]
+            size, pos, rot = part_placement(part)
+            kind = getattr(mj.mjtGeom, f"mjGEOM_{part.kind.upper()}")
             m.geom_type[geom] = kind
             m.geom_size[geom] = size
             m.geom_pos[geom] = pos

@@ -20,10 +20,12 @@ from its support (1/n on the n nonzero types), as in the paper.
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
@@ -31,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from lfo.atomic import write_atomic
+from lfo.atomic import file_lock, write_atomic
 from lfo.errors import InputError, NotFoundError, ValidationError
 from lfo.matching import Match, NameMatcher
 from lfo.taxonomy import GraspType, Taxonomy, default_taxonomy, parse_grasp_types
@@ -168,6 +170,9 @@ class AffordanceDB:
     taxonomy: Taxonomy = field(default_factory=default_taxonomy)
     source: str = "<memory>"
     extra_types: tuple[GraspType, ...] = ()
+    # digest of the file it was loaded from: save() refuses to overwrite a file that another
+    # process changed in between (compare-and-swap).
+    stamp: str | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         _ = self.matcher  # building the matcher checks that no two entries share a name
@@ -197,10 +202,11 @@ class AffordanceDB:
     @classmethod
     def load(cls, path: str | Path, taxonomy: Taxonomy | None = None) -> AffordanceDB:
         """Load and validate a database file; errors name the file, entry and field."""
+        stamp = _stamp(path)
         data = load_yaml_file(path)
         if data is None:
             raise ValidationError(str(path), None, None, "file is empty")
-        return cls.from_dict(data, str(path), taxonomy)
+        return replace(cls.from_dict(data, str(path), taxonomy), stamp=stamp)
 
     @classmethod
     def shipped(cls) -> AffordanceDB:
@@ -264,10 +270,39 @@ class AffordanceDB:
         return out
 
     def save(self, path: str | Path) -> Path:
-        """Validate, then write atomically, keeping the previous file as ``<path>.bak``."""
+        """Validate, then write atomically, keeping the previous file as ``<path>.bak``.
+
+        Saving over the file this database was loaded from fails with :class:`InputError`
+        when another process changed that file since: load again and redo the edit (or use
+        :func:`editing`, which holds the file's lock from load to save).
+        """
         text = dump_yaml(self.to_dict())
         AffordanceDB.from_dict(parse_yaml(text, str(path)), str(path), self.taxonomy)  # never save what cannot load
-        return write_atomic(path, text)
+        with file_lock(path):
+            if self.stamp is not None and self.source == str(path) and _stamp(path) != self.stamp:
+                raise InputError(f"{path}: changed by another process since it was loaded; load it again and redo the edit")
+            return write_atomic(path, text)
+
+
+def _stamp(path: str | Path) -> str | None:
+    try:
+        return hashlib.blake2b(Path(path).read_bytes(), digest_size=16).hexdigest()
+    except OSError:
+        return None
+
+
+@contextmanager
+def editing(path: str | Path, *, create: bool = False) -> Iterator[AffordanceDB]:
+    """Load the database at ``path`` holding the file's lock until the block ends.
+
+    Save the edited database inside the block (``new.save(path)``); edits from several
+    processes then queue up and none is lost. With ``create`` a missing file starts empty.
+    """
+    with file_lock(path):
+        if create and not os.path.exists(path):
+            yield AffordanceDB({}, source=str(path))
+        else:
+            yield AffordanceDB.load(path)
 
 
 def resolve_db(path: str | Path | None) -> AffordanceDB:

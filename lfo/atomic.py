@@ -5,6 +5,9 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from lfo.errors import InputError
@@ -44,6 +47,51 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, *, backup: bool = T
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+_held: set[str] = set()
+
+
+@contextmanager
+def file_lock(path: str | os.PathLike, timeout: float = 30.0) -> Iterator[None]:
+    """Hold an exclusive lock for editing ``path`` (read, change, write) across processes.
+
+    The lock is an ``flock`` on the sidecar ``.<name>.lock`` next to ``path``; the kernel
+    releases it when the holder exits, even when killed, so a stale lock file never blocks.
+    Waits at most ``timeout`` seconds, then raises a one-line :class:`InputError`.
+    """
+    import fcntl
+
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    lock_path = folder / f".{path.name}.lock"
+    key = os.path.realpath(lock_path)
+    if key in _held:  # this process holds it already (an edit that saves inside its lock)
+        yield
+        return
+    try:
+        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o666 & ~_umask())
+    except FileNotFoundError:
+        raise InputError(f"{path}: folder {folder} does not exist") from None
+    except PermissionError:
+        raise InputError(f"{path}: no permission to create the lock file {lock_path}") from None
+    try:
+        deadline = time.monotonic() + timeout
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    raise InputError(f"{path}: another process has been editing it for {timeout:g} s; try again") from None
+                time.sleep(0.01)
+        _held.add(key)
+        try:
+            yield
+        finally:
+            _held.discard(key)
+    finally:
+        os.close(fd)  # closing the descriptor releases the lock
 
 
 def _umask() -> int:

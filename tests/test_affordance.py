@@ -1,4 +1,5 @@
 import math
+import os
 
 import numpy as np
 import pytest
@@ -155,3 +156,68 @@ def test_heterogeneity_of_the_shipped_database(db):
     h = heterogeneity(rows)
     flat = heterogeneity(db.matrix(db.keys(), "uniform"))
     assert flat == 0.0 and 0.0 < h < 0.2
+
+
+def test_concurrent_cli_edits_are_all_kept(tmp_path):
+    """Eight processes add an object each to the same file at once: none is lost, the file stays valid."""
+    import subprocess
+
+    from conftest import LFO
+
+    path = tmp_path / "db.yaml"
+    AffordanceDB.shipped().save(path)
+    env = {k: v for k, v in os.environ.items() if not k.startswith("LFO_")}
+    procs = [
+        subprocess.Popen(
+            [str(LFO), "affordance", "add", f"thing {i}", "--uniform", "power_sphere,tripod", "--db", str(path)],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=env,
+        )
+        for i in range(8)
+    ]
+    results = [p.communicate(timeout=120) + (p.returncode,) for p in procs]
+    assert [r[2] for r in results] == [0] * 8, [r[1] for r in results]
+    db = AffordanceDB.load(path)
+    assert len(db) == 21 + 8
+    assert {f"thing_{i}" for i in range(8)} <= set(db.keys())
+
+
+def test_save_refuses_to_overwrite_a_file_changed_since_load(tmp_path):
+    from lfo.affordance import AffordanceEntry
+
+    path = tmp_path / "db.yaml"
+    AffordanceDB.shipped().save(path)
+    mine = AffordanceDB.load(path)
+    theirs = AffordanceDB.load(path)
+    theirs.with_entry(AffordanceEntry("kettle", {"medium_wrap": 1.0})).save(path)
+    with pytest.raises(InputError, match="changed by another process since it was loaded"):
+        mine.with_entry(AffordanceEntry("ladle", {"extension_type": 1.0})).save(path)
+    assert "kettle" in AffordanceDB.load(path) and "ladle" not in AffordanceDB.load(path)
+
+
+def test_editing_holds_the_lock_from_load_to_save(tmp_path):
+    import multiprocessing
+
+    from lfo.affordance import AffordanceEntry, editing
+
+    path = tmp_path / "db.yaml"
+    AffordanceDB({}, source="x").save(path)
+    ctx = multiprocessing.get_context("spawn")
+    workers = [ctx.Process(target=_add_with_editing, args=(str(path), f"item_{i}")) for i in range(4)]
+    for w in workers:
+        w.start()
+    with editing(path) as db:  # the workers queue up behind this block
+        db.with_entry(AffordanceEntry("mine", {"tripod": 1.0})).save(path)
+    for w in workers:
+        w.join(60)
+    assert [w.exitcode for w in workers] == [0] * 4
+    assert set(AffordanceDB.load(path).keys()) == {"mine", "item_0", "item_1", "item_2", "item_3"}
+
+
+def _add_with_editing(path: str, key: str) -> None:
+    from lfo.affordance import AffordanceEntry, editing
+
+    with editing(path) as db:
+        db.with_entry(AffordanceEntry(key, {"tripod": 1.0})).save(path)

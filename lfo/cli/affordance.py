@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+from contextlib import contextmanager
 
 from lfo.cli.output import emit_json, table
 
@@ -107,10 +108,14 @@ def _writable_db_path(args, *, may_be_new: bool = False) -> str:
     return path
 
 
-def _load(path: str):
-    from lfo.affordance import AffordanceDB
+@contextmanager
+def _editing(args, *, may_be_new: bool = False):
+    """(path, database) with the file locked until the edit is saved: concurrent edits queue up."""
+    from lfo.affordance import editing
 
-    return AffordanceDB.load(path)
+    path = _writable_db_path(args, may_be_new=may_be_new)
+    with editing(path, create=may_be_new) as db:
+        yield path, db
 
 
 def _existing_key(db, name: str) -> str:
@@ -218,29 +223,28 @@ def run_add(args) -> int:
     from lfo.errors import InputError
     from lfo.matching import make_key
 
-    path = _writable_db_path(args)
-    db = _load(path)
-    key = make_key(args.name)
-    m = db.match(args.name)
-    if key in db or (m.method in ("exact", "normalised", "synonym") and not m.ignored_words):
-        raise InputError(f"{path}: object {args.name!r} already exists as {m.key or key!r} (use 'set' to change it)")
-    if args.varied:
-        raw = parse_values([args.varied], "--varied")
-    else:
-        names = [n.strip() for n in args.uniform.split(",") if n.strip()]
-        raw = {n: 1.0 / len(names) for n in names} if names else {}
-    varied = validate_distribution(raw, db.taxonomy, "command line", key, renormalize=args.renormalize)
-    entry = AffordanceEntry(
-        key=key,
-        varied=varied,
-        synonyms=tuple(args.synonym),
-        notes=args.notes,
-        provenance=args.provenance or "added with lfo affordance add",
-    )
-    db = db.with_entry(entry, replace_existing=False)
-    db.save(path)
-    print(f"added {key}: " + ", ".join(f"{g}={p:.3g}" for g, p in varied.items()))
-    return 0
+    with _editing(args) as (path, db):
+        key = make_key(args.name)
+        m = db.match(args.name)
+        if key in db or (m.method in ("exact", "normalised", "synonym") and not m.ignored_words):
+            raise InputError(f"{path}: object {args.name!r} already exists as {m.key or key!r} (use 'set' to change it)")
+        if args.varied:
+            raw = parse_values([args.varied], "--varied")
+        else:
+            names = [n.strip() for n in args.uniform.split(",") if n.strip()]
+            raw = {n: 1.0 / len(names) for n in names} if names else {}
+        varied = validate_distribution(raw, db.taxonomy, "command line", key, renormalize=args.renormalize)
+        entry = AffordanceEntry(
+            key=key,
+            varied=varied,
+            synonyms=tuple(args.synonym),
+            notes=args.notes,
+            provenance=args.provenance or "added with lfo affordance add",
+        )
+        db = db.with_entry(entry, replace_existing=False)
+        db.save(path)
+        print(f"added {key}: " + ", ".join(f"{g}={p:.3g}" for g, p in varied.items()))
+        return 0
 
 
 def run_set(args) -> int:
@@ -248,34 +252,32 @@ def run_set(args) -> int:
 
     from lfo.affordance import validate_distribution
 
-    path = _writable_db_path(args)
-    db = _load(path)
-    key = _existing_key(db, args.name)
-    entry = db.entries[key]
-    raw = parse_values(args.values, "values")
-    if args.merge:
-        merged = dict(entry.varied)
-        for name, value in raw.items():
-            merged[db.taxonomy.resolve(name)] = value
-        raw = merged
-    varied = validate_distribution(raw, db.taxonomy, "command line", key, renormalize=args.renormalize)
-    changes = {"varied": varied, "assumed": False}
-    if args.notes is not None:
-        changes["notes"] = args.notes
-    changes["provenance"] = args.provenance or "edited with lfo affordance set"
-    db = db.with_entry(replace(entry, **changes))
-    db.save(path)
-    print(f"set {key}: " + ", ".join(f"{g}={p:.3g}" for g, p in varied.items()))
-    return 0
+    with _editing(args) as (path, db):
+        key = _existing_key(db, args.name)
+        entry = db.entries[key]
+        raw = parse_values(args.values, "values")
+        if args.merge:
+            merged = dict(entry.varied)
+            for name, value in raw.items():
+                merged[db.taxonomy.resolve(name)] = value
+            raw = merged
+        varied = validate_distribution(raw, db.taxonomy, "command line", key, renormalize=args.renormalize)
+        changes = {"varied": varied, "assumed": False}
+        if args.notes is not None:
+            changes["notes"] = args.notes
+        changes["provenance"] = args.provenance or "edited with lfo affordance set"
+        db = db.with_entry(replace(entry, **changes))
+        db.save(path)
+        print(f"set {key}: " + ", ".join(f"{g}={p:.3g}" for g, p in varied.items()))
+        return 0
 
 
 def run_remove(args) -> int:
-    path = _writable_db_path(args)
-    db = _load(path)
-    key = _existing_key(db, args.name)
-    db.without(key).save(path)
-    print(f"removed {key} (previous file kept as {path}.bak)")
-    return 0
+    with _editing(args) as (path, db):
+        key = _existing_key(db, args.name)
+        db.without(key).save(path)
+        print(f"removed {key} (previous file kept as {path}.bak)")
+        return 0
 
 
 def run_synonym(args) -> int:
@@ -283,43 +285,40 @@ def run_synonym(args) -> int:
 
     from lfo.errors import InputError, NotFoundError
 
-    path = _writable_db_path(args)
-    db = _load(path)
-    key = _existing_key(db, args.name)
-    entry = db.entries[key]
-    word = args.synonym.strip()
-    if not word:
-        raise InputError("synonym is empty")
-    if args.remove:
-        if word not in entry.synonyms:
-            raise NotFoundError(f"{path}: {key!r} has no synonym {word!r} (has: {', '.join(entry.synonyms) or 'none'})")
-        synonyms = tuple(s for s in entry.synonyms if s != word)
-    else:
-        m = db.match(word)
-        if m.method in ("exact", "normalised", "synonym") and not m.ignored_words:
-            raise InputError(f"{path}: {word!r} already names {m.key!r}")
-        synonyms = entry.synonyms + (word,)
-    db.with_entry(replace(entry, synonyms=synonyms)).save(path)
-    print(f"{key}: synonyms {', '.join(synonyms) or '(none)'}")
-    return 0
+    with _editing(args) as (path, db):
+        key = _existing_key(db, args.name)
+        entry = db.entries[key]
+        word = args.synonym.strip()
+        if not word:
+            raise InputError("synonym is empty")
+        if args.remove:
+            if word not in entry.synonyms:
+                raise NotFoundError(f"{path}: {key!r} has no synonym {word!r} (has: {', '.join(entry.synonyms) or 'none'})")
+            synonyms = tuple(s for s in entry.synonyms if s != word)
+        else:
+            m = db.match(word)
+            if m.method in ("exact", "normalised", "synonym") and not m.ignored_words:
+                raise InputError(f"{path}: {word!r} already names {m.key!r}")
+            synonyms = entry.synonyms + (word,)
+        db.with_entry(replace(entry, synonyms=synonyms)).save(path)
+        print(f"{key}: synonyms {', '.join(synonyms) or '(none)'}")
+        return 0
 
 
 def run_import(args) -> int:
-    from lfo.affordance import AffordanceDB
     from lfo.affordance_csv import import_csv
 
-    path = _writable_db_path(args, may_be_new=True)
-    db = _load(path) if os.path.exists(path) else AffordanceDB({}, source=path)
-    db, report = import_csv(db, args.csv, renormalize=args.renormalize, replace_existing=args.replace)
-    db.save(path)
-    for r in report:
-        if r.renormalized_from is not None:
-            print(
-                f"lfo: warning: column {r.column!r} summed to {r.renormalized_from:.9g}; renormalised", file=sys.stderr
-            )
-    print(table(((r.column, r.key, r.action) for r in report), ("column", "entry", "action")))
-    print(f"wrote {path}: {len(db)} objects")
-    return 0
+    with _editing(args, may_be_new=True) as (path, db):
+        db, report = import_csv(db, args.csv, renormalize=args.renormalize, replace_existing=args.replace)
+        db.save(path)
+        for r in report:
+            if r.renormalized_from is not None:
+                print(
+                    f"lfo: warning: column {r.column!r} summed to {r.renormalized_from:.9g}; renormalised", file=sys.stderr
+                )
+        print(table(((r.column, r.key, r.action) for r in report), ("column", "entry", "action")))
+        print(f"wrote {path}: {len(db)} objects")
+        return 0
 
 
 def run_export(args) -> int:

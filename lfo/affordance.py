@@ -280,7 +280,9 @@ class AffordanceDB:
         AffordanceDB.from_dict(parse_yaml(text, str(path)), str(path), self.taxonomy)  # never save what cannot load
         with file_lock(path):
             if self.stamp is not None and self.source == str(path) and _stamp(path) != self.stamp:
-                raise InputError(f"{path}: changed by another process since it was loaded; load it again and redo the edit")
+                raise InputError(
+                    f"{path}: changed by another process since it was loaded; load it again and redo the edit"
+                )
             return write_atomic(path, text)
 
 

@@ -83,7 +83,9 @@ def file_lock(path: str | os.PathLike, timeout: float = 30.0) -> Iterator[None]:
                 break
             except BlockingIOError:
                 if time.monotonic() > deadline:
-                    raise InputError(f"{path}: another process has been editing it for {timeout:g} s; try again") from None
+                    raise InputError(
+                        f"{path}: another process has been editing it for {timeout:g} s; try again"
+                    ) from None
                 time.sleep(0.01)
         _held.add(key)
         try:

@@ -10,6 +10,7 @@ quaternions, where they appear, are (w, x, y, z).
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import tempfile
@@ -73,12 +74,30 @@ def parse_spec(data: Any, source: str) -> RobotSpec:
     for key in ("name", "model", "arm_joints", "tool_frame"):
         if key not in data:
             raise ValidationError(source, None, key, "is missing")
+    for key in ("name", "model", "tool_frame"):
+        if not isinstance(data[key], str) or not data[key]:
+            raise ValidationError(source, None, key, "must be a non-empty name")
+    for key in ("arm_joints", "hand_joints"):
+        joints = data.get(key) or []
+        if not isinstance(joints, list) or not all(isinstance(j, str) and j for j in joints):
+            raise ValidationError(source, data["name"], key, "must be a list of joint names")
+    if not data["arm_joints"]:
+        raise ValidationError(source, data["name"], "arm_joints", "must name at least one joint")
     attach = None
     if data.get("attach"):
         raw = data["attach"]
+        if not isinstance(raw, dict) or not all(isinstance(raw.get(k), str) for k in ("model", "parent_frame")):
+            raise ValidationError(source, data["name"], "attach", "must be a mapping with model and parent_frame")
         mount = raw.get("mount") or {}
-        rotation = np.asarray(mount.get("rotation", np.eye(3)), dtype=float)
-        position = np.asarray(mount.get("position", [0, 0, 0]), dtype=float)
+        if not isinstance(mount, dict):
+            raise ValidationError(source, data["name"], "attach.mount", "must be a mapping with rotation and position")
+        try:
+            rotation = np.asarray(mount.get("rotation", np.eye(3)), dtype=float)
+            position = np.asarray(mount.get("position", [0, 0, 0]), dtype=float)
+        except (TypeError, ValueError):
+            raise ValidationError(
+                source, data["name"], "attach.mount", "rotation and position must be numbers"
+            ) from None
         if (
             rotation.shape != (3, 3)
             or not np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-6)
@@ -89,7 +108,13 @@ def parse_spec(data: Any, source: str) -> RobotSpec:
             raise ValidationError(source, data["name"], "attach.mount.position", "must be three finite numbers (m)")
         attach = Attachment(raw["model"], raw["parent_frame"], rotation, position)
     home = data.get("home", "srdf")
-    if not (home == "srdf" or isinstance(home, dict)):
+    if not (
+        home == "srdf"
+        or (
+            isinstance(home, dict)
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in home.values())
+        )
+    ):
         raise ValidationError(source, data["name"], "home", "must be 'srdf' or a mapping of joint to rad")
     return RobotSpec(
         name=str(data["name"]),

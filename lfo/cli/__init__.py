@@ -10,7 +10,7 @@ from lfo import __version__
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from lfo.cli import affordance, demo, experiment, recognition, robots, skill, synth, text
+    from lfo.cli import affordance, demo, experiment, files, recognition, robots, skill, synth, text
 
     parser = argparse.ArgumentParser(
         prog="lfo",
@@ -28,7 +28,7 @@ def build_parser() -> argparse.ArgumentParser:
         "also read from $LFO_TAXONOMY)",
     )
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for module in (demo, text, affordance, synth, recognition, experiment, robots, skill):
+    for module in (demo, text, affordance, synth, recognition, experiment, robots, skill, files):
         module.register(commands)
     return parser
 

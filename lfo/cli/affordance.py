@@ -227,7 +227,9 @@ def run_add(args) -> int:
         key = make_key(args.name)
         m = db.match(args.name)
         if key in db or (m.method in ("exact", "normalised", "synonym") and not m.ignored_words):
-            raise InputError(f"{path}: object {args.name!r} already exists as {m.key or key!r} (use 'set' to change it)")
+            raise InputError(
+                f"{path}: object {args.name!r} already exists as {m.key or key!r} (use 'set' to change it)"
+            )
         if args.varied:
             raw = parse_values([args.varied], "--varied")
         else:
@@ -293,7 +295,9 @@ def run_synonym(args) -> int:
             raise InputError("synonym is empty")
         if args.remove:
             if word not in entry.synonyms:
-                raise NotFoundError(f"{path}: {key!r} has no synonym {word!r} (has: {', '.join(entry.synonyms) or 'none'})")
+                raise NotFoundError(
+                    f"{path}: {key!r} has no synonym {word!r} (has: {', '.join(entry.synonyms) or 'none'})"
+                )
             synonyms = tuple(s for s in entry.synonyms if s != word)
         else:
             m = db.match(word)
@@ -314,7 +318,8 @@ def run_import(args) -> int:
         for r in report:
             if r.renormalized_from is not None:
                 print(
-                    f"lfo: warning: column {r.column!r} summed to {r.renormalized_from:.9g}; renormalised", file=sys.stderr
+                    f"lfo: warning: column {r.column!r} summed to {r.renormalized_from:.9g}; renormalised",
+                    file=sys.stderr,
                 )
         print(table(((r.column, r.key, r.action) for r in report), ("column", "entry", "action")))
         print(f"wrote {path}: {len(db)} objects")

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -82,7 +83,11 @@ def scene_from_pose(text: str) -> Scene:
 
 
 def load_scene(path: str) -> Scene:
-    data = load_yaml_file(path)
+    """A scene YAML file (object pose in the robot base frame, m; quaternion w, x, y, z)."""
+    return parse_scene(load_yaml_file(path), str(path))
+
+
+def parse_scene(data: Any, path: str) -> Scene:
     if not isinstance(data, dict):
         raise ValidationError(path, None, None, "a scene must be a mapping")
     unknown = sorted(set(data) - {"object", "pose", "size_scale", "table_height", "destination"})

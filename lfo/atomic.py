@@ -49,6 +49,14 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, *, backup: bool = T
     return path
 
 
+def remove_unfinished(folder: Path) -> int:
+    """Delete the temporary files a killed run left behind (:func:`write_atomic`'s ``.*.tmp``)."""
+    stale = list(Path(folder).rglob(".*.tmp"))
+    for path in stale:
+        path.unlink(missing_ok=True)
+    return len(stale)
+
+
 _held: set[str] = set()
 
 

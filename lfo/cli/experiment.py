@@ -99,5 +99,9 @@ def run_experiment(args) -> int:
     print((os.path.join(args.out, "summary.md")) + ":")
     with open(os.path.join(args.out, "summary.md"), encoding="utf-8") as f:
         print(f.read())
-    print(f"({results['seconds']:.0f} s)")
+    computed = [s for s in results["stages"] if s["status"] not in ("reused", "given")]
+    print(
+        f"({results['seconds']:.0f} s; {len(results['stages']) - len(computed)} stages reused from {config.data_dir}, "
+        f"{len(computed)} computed: {', '.join(s['stage'] for s in computed) or 'none'})"
+    )
     return 0

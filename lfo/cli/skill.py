@@ -188,7 +188,7 @@ def _teach_batch(args) -> int:
 
     from tqdm import tqdm
 
-    from lfo.atomic import write_atomic
+    from lfo.atomic import remove_unfinished, write_atomic
     from lfo.errors import InputError, LfoError
     from lfo.skill.record import load_record
 
@@ -217,6 +217,9 @@ def _teach_batch(args) -> int:
                 }
                 continue
         todo.append(item)
+    unfinished = remove_unfinished(args.output)
+    if todo and os.path.exists(summary_path):  # a summary marks a finished batch; keep the old one as .bak
+        os.replace(summary_path, summary_path + ".bak")
     jobs = [(item, args.output, args.kind) for item in todo]
     bar = tqdm(total=len(jobs), desc="teach", unit="demo", disable=args.json, dynamic_ncols=True)
     if args.workers <= 1:
@@ -240,6 +243,7 @@ def _teach_batch(args) -> int:
         "done": len(ordered) - len(failed),
         "failed": len(failed),
         "redone": len(todo),
+        "unfinished_removed": unfinished,
         "items": ordered,
     }
     write_atomic(summary_path, json.dumps(summary, indent=2) + "\n")
@@ -248,7 +252,9 @@ def _teach_batch(args) -> int:
     else:
         print(
             f"{args.output}: {summary['done']} of {summary['total']} demonstrations done "
-            f"({len(todo)} taught now, {summary['total'] - len(todo)} already there), {len(failed)} failed; "
+            f"({len(todo)} taught now, {summary['total'] - len(todo)} already there"
+            + (f", {unfinished} unfinished files of an interrupted run removed" if unfinished else "")
+            + f"), {len(failed)} failed; "
             f"summary {summary_path}"
         )
         for r in failed[:10]:

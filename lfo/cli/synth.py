@@ -53,7 +53,13 @@ def run_synth(args) -> int:
     )
     rate = report.rendered / report.seconds if report.seconds > 0 and report.rendered else 0.0
     print(
-        f"{report.out}: {report.total} images ({report.rendered} rendered, {report.skipped} already there) "
+        f"{report.out}: {report.total} images ({report.rendered} rendered, {report.skipped} already there"
+        + (
+            f", {report.unfinished_removed} unfinished files of an interrupted run removed"
+            if report.unfinished_removed
+            else ""
+        )
+        + ") "
         f"in {report.seconds:.1f} s ({rate:.0f} images/s); manifest {report.out / 'manifest.csv'}"
     )
     return 0

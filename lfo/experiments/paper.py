@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
+import sys
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -51,6 +53,8 @@ class ExperimentConfig:
     size_test_per_type: int = 100
     progress: bool = True
     quick: bool = False
+    # what each stage did in this run (reused from the data folder, or computed): the resume report
+    stages: list = field(default_factory=list, compare=False, repr=False)
 
     @property
     def data_dir(self) -> Path:
@@ -84,9 +88,16 @@ def ensure_set(set_name: str, per_pair: int, config: ExperimentConfig) -> Path:
     torch_before_gl()  # experiments render and train in one process
 
     folder = config.data_dir / f"{set_name}_{config.size}px_{per_pair}_seed{config.seed}"
-    render_set(
+    report = render_set(
         set_name, per_pair, config.size, folder, seed=config.seed, workers=config.workers, progress=config.progress
     )
+    if report.rendered == 0:
+        status = "reused"
+    elif report.skipped or report.unfinished_removed:
+        status = f"resumed: {report.rendered} images rendered, {report.skipped} already there"
+    else:
+        status = f"rendered {report.rendered} images"
+    _stage(config, f"set {folder.name}", status)
     return folder / "manifest.csv"
 
 
@@ -96,6 +107,7 @@ def ensure_model(set_name: str, per_pair: int, config: ExperimentConfig, per_typ
     from lfo.recognition.train import TrainConfig, train_on_dataset
 
     if config.model and per_type is None:
+        _stage(config, f"model {config.model}", "given")
         return Recognizer.load(config.model)
     manifest = ensure_set(set_name, per_pair, config)
     recipe = TrainConfig(
@@ -111,11 +123,13 @@ def ensure_model(set_name: str, per_pair: int, config: ExperimentConfig, per_typ
     ).hexdigest()
     path = config.data_dir / "models" / f"{set_name}_{per_type or 'all'}_{key[:10]}.pt"
     if path.exists():
+        _stage(config, f"model {path.name}", "reused")
         return Recognizer.load(path)
     recognizer, _ = train_on_dataset(manifest, recipe, per_type=per_type, progress=config.progress, label=set_name)
     path.parent.mkdir(parents=True, exist_ok=True)
     recognizer.save(path)
     recognizer.source = str(path)
+    _stage(config, f"model {path.name}", "trained")
     return recognizer
 
 
@@ -132,6 +146,7 @@ def predict_pool(recognizer, manifest: Path, config: ExperimentConfig) -> Pool:
     cache = manifest.parent / f"predictions_{model_id[:12]}.npz"
     objects = tuple(sorted({i.object for i in items}))
     if cache.exists():
+        _stage(config, f"predictions {manifest.parent.name}/{cache.name}", "reused")
         data = np.load(cache, allow_pickle=False)
         return Pool(tuple(data["objects"].tolist()), data["object_index"], data["grasp_index"], data["probs"])
     classes = tuple(g for g in tax.ids)
@@ -145,6 +160,7 @@ def predict_pool(recognizer, manifest: Path, config: ExperimentConfig) -> Pool:
     buffer = io.BytesIO()
     np.savez(buffer, objects=np.asarray(objects), object_index=object_index, grasp_index=grasp_index, probs=probs)
     write_atomic(cache, buffer.getvalue(), backup=False)
+    _stage(config, f"predictions {manifest.parent.name}/{cache.name}", "computed")
     return Pool(objects, object_index, grasp_index, probs)
 
 
@@ -173,6 +189,7 @@ def five_methods(
     config: ExperimentConfig, train_set: str = "ycb", test_set: str = "ycb-mimic", name: str = "five-methods"
 ) -> dict:
     start = time.perf_counter()
+    _begin(config)
     scored, recognizer, pool = _paper_eval(train_set, test_set, config)
     acc = scored["accuracy"]
     summary = {m: _stats(acc[m]) for m in METHODS}
@@ -216,12 +233,13 @@ def five_methods(
         for r in results["paired_vs_cnn+varied"]
     ]
     lines += ["", f"![{name}]({name}.png)"]
-    _write(out, results, lines)
+    _write(config, results, lines)
     return results
 
 
 def heterogeneity_experiment(config: ExperimentConfig) -> dict:
     start = time.perf_counter()
+    _begin(config)
     scored, recognizer, pool = _paper_eval("ycb", "ycb-mimic", config)
     gap = scored["accuracy"]["cnn+varied"] - scored["accuracy"]["cnn+uniform"]
     h = scored["heterogeneity"]
@@ -250,7 +268,7 @@ def heterogeneity_experiment(config: ExperimentConfig) -> dict:
         "",
         "![heterogeneity](heterogeneity.png)",
     ]
-    _write(out, results, lines)
+    _write(config, results, lines)
     return results
 
 
@@ -258,6 +276,7 @@ def dataset_size(config: ExperimentConfig) -> dict:
     from lfo.taxonomy import default_taxonomy
 
     start = time.perf_counter()
+    _begin(config)
     manifest = ensure_set("ycb-mimic", config.per_pair_test, config)
     tax = default_taxonomy()
     rows = []
@@ -302,7 +321,7 @@ def dataset_size(config: ExperimentConfig) -> dict:
     ]
     lines += [f"| {r['per_type']} | {r['n_train']} | {r['mean']:.3f} | {r['std']:.3f} |" for r in rows]
     lines += ["", "![dataset-size](dataset-size.png)"]
-    _write(out, results, lines)
+    _write(config, results, lines)
     return results
 
 
@@ -324,6 +343,7 @@ def _stats(a: np.ndarray) -> dict:
 def _config_dict(config: ExperimentConfig) -> dict:
     d = asdict(config)
     d["sizes"] = list(d["sizes"])
+    del d["stages"]
     return d
 
 
@@ -337,10 +357,26 @@ def _model_dict(recognizer) -> dict:
     }
 
 
-def _write(out: Path, results: dict, lines: list[str]) -> None:
+def _begin(config: ExperimentConfig) -> None:
+    """results.json marks a finished run: an earlier one is kept as results.json.bak until this one ends."""
+    config.stages.clear()
+    previous = Path(config.out) / "results.json"
+    if previous.exists():
+        os.replace(previous, previous.with_name("results.json.bak"))
+
+
+def _stage(config: ExperimentConfig, what: str, status: str) -> None:
+    config.stages.append({"stage": what, "status": status})
+    if config.progress:
+        print(f"lfo: experiment: {what}: {status}", file=sys.stderr)
+
+
+def _write(config: ExperimentConfig, results: dict, lines: list[str]) -> None:
+    out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "results.json", json.dumps(results, indent=2) + "\n")
+    results["stages"] = list(config.stages)
     write_atomic(out / "summary.md", "\n".join(lines) + "\n")
+    write_atomic(out / "results.json", json.dumps(results, indent=2) + "\n")  # last: the run is complete
 
 
 def _figure():

@@ -74,7 +74,13 @@ def select_backend() -> str:
 def torch_before_gl() -> None:
     """Import torch now, in a process that will both render and run the CNN.
 
-    Importing torch (its triton dependency) after an EGL context has existed in the process
-    crashes with a segmentation fault; importing it first is safe.
+    Importing torch's triton dependency after an EGL context has existed in the process
+    crashes with a segmentation fault; importing it first is safe. torch imports triton
+    lazily (the first optimiser step does), so triton is imported here explicitly.
     """
     import torch  # noqa: F401
+
+    try:
+        import triton  # noqa: F401
+    except ImportError:  # CPU-only torch wheels may come without triton
+        pass

@@ -22,7 +22,7 @@ from multiprocessing import get_context
 from pathlib import Path
 
 from lfo import __version__
-from lfo.atomic import write_atomic
+from lfo.atomic import remove_unfinished, write_atomic
 from lfo.errors import InputError
 
 CHUNK = 16
@@ -38,6 +38,7 @@ class RunReport:
     skipped: int
     seconds: float
     out: Path
+    unfinished_removed: int = 0  # partly written files of an interrupted run, deleted before resuming
 
 
 def build_plan(set_name: str, per_pair: int, seed: int, splits_text: str | None, db=None):
@@ -121,7 +122,10 @@ def render_set(
     for folder in {(out / i.relpath).parent for i in items}:
         folder.mkdir(parents=True, exist_ok=True)
     write_atomic(out / CONFIG, json.dumps(config, indent=2) + "\n", backup=False)
+    unfinished = remove_unfinished(out)
     todo = [i for i in items if not (out / i.relpath).exists()]
+    if todo:  # the manifest marks a finished set: no manifest while images are missing
+        (out / MANIFEST).unlink(missing_ok=True)
     start = time.perf_counter()
     chunks = [(spec, str(out), todo[k : k + CHUNK]) for k in range(0, len(todo), CHUNK)]
     bar = _progress(len(todo), f"synth {set_name}", progress)
@@ -140,7 +144,7 @@ def render_set(
                 bar.update(done)
     bar.close()
     write_manifest(out / MANIFEST, items)
-    return RunReport(len(items), len(todo), len(items) - len(todo), time.perf_counter() - start, out)
+    return RunReport(len(items), len(todo), len(items) - len(todo), time.perf_counter() - start, out, unfinished)
 
 
 def _check_config(out: Path, config: dict) -> None:

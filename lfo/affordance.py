@@ -44,7 +44,7 @@ SUM_TOLERANCE = 1e-6
 FORMAT = "lfo-affordance"
 VERSION = 1
 SHIPPED_SOURCE = "lfo/data/affordance.yaml (shipped default)"
-_KEY_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_]*$")
+KEY_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_]*$")
 
 
 @dataclass(frozen=True)
@@ -134,7 +134,7 @@ def validate_distribution(
 
 def parse_entry(key: Any, raw: Any, taxonomy: Taxonomy, source: str) -> AffordanceEntry:
     key = str(key)
-    if not _KEY_PATTERN.match(key):
+    if not KEY_PATTERN.match(key):
         raise ValidationError(source, key, None, "key must be snake_case (a-z, 0-9, _), e.g. 'coffee_mug'")
     if not isinstance(raw, Mapping):
         raise ValidationError(source, key, None, "must be a mapping with at least 'varied'")

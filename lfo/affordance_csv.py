@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from lfo.affordance import AffordanceDB, AffordanceEntry, validate_distribution
+from lfo.affordance import KEY_PATTERN, AffordanceDB, AffordanceEntry, validate_distribution
 from lfo.errors import InputError, NotFoundError, ValidationError
 from lfo.matching import make_key
 from lfo.taxonomy import Taxonomy
@@ -32,8 +32,10 @@ def read_csv(path: str | Path, taxonomy: Taxonomy) -> list[tuple[str, dict[str, 
     """(column name, {grasp id: value}) for every object column, values as written."""
     path = Path(path)
     source = str(path)
+    if not path.exists():
+        raise NotFoundError(f"{path}: file does not exist")
     if not path.is_file():
-        raise (InputError if path.exists() else NotFoundError)(f"{path}: not a file")
+        raise InputError(f"{path}: is a directory, expected a CSV file")
     try:
         text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError as err:
@@ -107,7 +109,21 @@ def _target_key(db: AffordanceDB, shipped: AffordanceDB, column: str) -> tuple[s
                 return m.key, db.entries[m.key]
             if m.key not in db.entries:
                 return m.key, None
+    if KEY_PATTERN.match(column):  # already a key (how export names entries without a label)
+        return column, None
     return make_key(column), None
+
+
+def _column_names(db: AffordanceDB, entries: list[AffordanceEntry]) -> list[str]:
+    """Label, else CamelCase key; the key itself where that name would import as another key."""
+    names: list[str] = []
+    fresh, shipped = AffordanceDB({}), AffordanceDB.shipped()
+    for e in entries:
+        name = e.label or "".join(w.capitalize() for w in e.key.split("_"))
+        if name in names or _target_key(fresh, shipped, name)[0] != e.key:
+            name = e.key
+        names.append(name)
+    return names
 
 
 def export_csv(db: AffordanceDB, kind: str = "varied", *, all_grasp_types: bool = False) -> str:
@@ -115,7 +131,7 @@ def export_csv(db: AffordanceDB, kind: str = "varied", *, all_grasp_types: bool 
 
     Rows: the grasp types used by any entry (all of the taxonomy with ``all_grasp_types``),
     in ASCII order of their labels. Columns: entries in database order, named by their
-    label or the CamelCase form of the key.
+    label or the CamelCase form of the key (the key itself where that form names another entry).
     """
     entries = list(db.entries.values())
     if not entries:
@@ -124,7 +140,7 @@ def export_csv(db: AffordanceDB, kind: str = "varied", *, all_grasp_types: bool 
     types = sorted((g for g in db.taxonomy if all_grasp_types or g.id in used), key=lambda g: g.label)
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    writer.writerow([""] + [e.label or "".join(w.capitalize() for w in e.key.split("_")) for e in entries])
+    writer.writerow([""] + _column_names(db, entries))
     dists = [e.distribution(kind) for e in entries]
     for g in types:
         writer.writerow([g.label] + [repr(float(d.get(g.id, 0.0))) for d in dists])

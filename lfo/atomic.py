@@ -49,6 +49,26 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, *, backup: bool = T
     return path
 
 
+def check_writable(path: str | os.PathLike) -> Path:
+    """Fail now, with a one-line error, if :func:`write_atomic` could not write ``path`` later.
+
+    For commands that compute for minutes before they write (training, batches).
+    """
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory, expected a file to write")
+    if not folder.is_dir():
+        raise InputError(f"{path}: folder {folder} does not exist")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    except PermissionError:
+        raise InputError(f"{path}: no permission to write in {folder}") from None
+    os.close(fd)
+    os.unlink(probe)
+    return path
+
+
 def remove_unfinished(folder: Path) -> int:
     """Delete the temporary files a killed run left behind (:func:`write_atomic`'s ``.*.tmp``)."""
     stale = list(Path(folder).rglob(".*.tmp"))

@@ -7,6 +7,7 @@ one image or (N, G) for a batch. Inputs need not be normalised (only ratios matt
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -145,5 +146,9 @@ def vector_from_mapping(mapping, taxonomy, source: str) -> np.ndarray:
             raise InputError(f"{source}: unknown grasp type {name!r} (known: {', '.join(taxonomy.ids)})")
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise InputError(f"{source}: value of {name!r} is {value!r}, expected a number")
+        if not math.isfinite(value):
+            raise InputError(f"{source}: value of {name!r} is not finite ({value!r})")
+        if value < 0:
+            raise InputError(f"{source}: value of {name!r} is negative ({value!r})")
         out[taxonomy.index(gid)] = value
     return out

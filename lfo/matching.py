@@ -45,6 +45,9 @@ _IRREGULAR_PLURALS = {
 _NO_PLURAL_ENDINGS = ("ss", "us", "is", "ous")
 
 
+MAX_KEY_LENGTH = 80  # characters of an object key; a longer "name" is a pasted paragraph
+
+
 def singular(word: str) -> str:
     """Singular of an English noun by suffix rules (``boxes`` -> ``box``, ``cherries`` -> ``cherry``).
 
@@ -90,7 +93,10 @@ def make_key(name: str) -> str:
     words = _words(name)
     if not words:
         raise InputError(f"object name {name!r} has no letters or digits")
-    return "_".join(words)
+    key = "_".join(words)
+    if len(key) > MAX_KEY_LENGTH:
+        raise InputError(f"object name {name[:30]!r}...: {len(key)} characters, at most {MAX_KEY_LENGTH}")
+    return key
 
 
 @dataclass(frozen=True)

@@ -131,6 +131,9 @@ def default_vocabulary() -> Vocabulary:
     return Vocabulary(verbs, tasks, roles, frozenset(data["particles"]))
 
 
+_PRONOUNS = ("it", "them", "this", "that", "these", "those")
+
+
 def parse_instruction(text: str, db=None, vocabulary: Vocabulary | None = None) -> ParsedInstruction:
     """Parse ``text`` into verb, task, object, attributes, destination and laterality.
 
@@ -154,8 +157,12 @@ def parse_instruction(text: str, db=None, vocabulary: Vocabulary | None = None) 
     tokens = re.findall(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?]", lowered)
     parsed = [p for p in (_parse_clause(c, vocab, db) for c in _split_clauses(tokens, vocab)) if p]
     for before, clause in zip(parsed, parsed[1:], strict=False):
-        if clause["object"] in ("it", "them", "this", "that"):  # "pick it up" refers back
+        if clause["object"] in _PRONOUNS:  # "pick it up" refers back
             clause["object"], clause["match"] = before["object"], before["match"]
+    for clause in parsed:
+        if clause["object"] in _PRONOUNS:  # nothing to refer back to: no object was named
+            clause["object"], clause["match"] = None, None
+    parsed = [p for p in parsed if p["verb"] is not None or p["object"] is not None]
     if not parsed:
         raise InputError(f"instruction {text!r}: found neither a verb nor an object")
     first = next((p for p in parsed if p["task"] != "unknown"), parsed[0])

@@ -26,6 +26,7 @@ from lfo.synth.geometry import matrix_from_quat
 
 BACKENDS = ("pinocchio", "mink")
 TOLERANCE = 1e-5  # pose error norm (log6: m and rad mixed), the TRAC-IK criterion
+MAX_REACH = 100.0  # m: a target further from the base frame is a unit mistake, not a pose
 REASON_UNREACHABLE = "unreachable"
 REASON_LIMITS = "joint_limits"
 REASON_ITERATIONS = "iteration_cap"
@@ -74,6 +75,10 @@ def check_target(position, quaternion_wxyz, *, warn=None) -> tuple[np.ndarray, n
         raise InputError(f"target: expected x y z and qw qx qy qz, got {p.size} + {q.size} numbers")
     if not math.isfinite(float(p.sum() + q.sum())):  # one check catches any NaN or inf
         raise InputError("target: position and quaternion must be finite (no NaN or inf)")
+    if float(np.abs(p).max()) > MAX_REACH:
+        raise InputError(
+            f"target: position {p.tolist()} m is more than {MAX_REACH:g} m from the base frame; is it in metres?"
+        )
     norm = math.sqrt(float(q @ q))
     if abs(norm - 1.0) > 1e-3:
         raise InputError(f"target: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
@@ -104,6 +109,8 @@ def solve(
     results are reproducible. ``time_budget`` (s) bounds the whole solve.
     """
     p, quat = check_target(position, quaternion_wxyz, warn=warn)
+    if not (time_budget > 0 and math.isfinite(time_budget)):
+        raise InputError(f"IK time budget must be a positive number of seconds, got {time_budget}")
     if backend not in BACKENDS:
         raise InputError(f"unknown IK backend {backend!r} (choose from {', '.join(BACKENDS)})")
     fid = robot.frame_id(frame)

@@ -190,7 +190,12 @@ class Robot:
                 raise NotFoundError(
                     f"robot {self.name!r} has no hand joint {name!r} (hand joints: {', '.join(self.spec.hand_joints)})"
                 )
-            q[self.hand_q[self.spec.hand_joints.index(name)]] = value
+            i = self.hand_q[self.spec.hand_joints.index(name)]
+            if not (math.isfinite(value) and self.lower[i] - 1e-9 <= value <= self.upper[i] + 1e-9):
+                raise InputError(
+                    f"hand joint {name!r} = {value:g} is outside its limits [{self.lower[i]:g}, {self.upper[i]:g}]"
+                )
+            q[i] = value
         return q
 
     def in_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:

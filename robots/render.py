@@ -91,8 +91,13 @@ def _geom(part, mujoco):
 
 
 def render_record(record: dict, out, size: int = 320):
-    """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled."""
+    """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled; ``size`` in pixels."""
     import io
+
+    from lfo.errors import InputError
+
+    if not 64 <= size <= 2048:
+        raise InputError(f"--size must be between 64 and 2048 pixels, got {size}")
 
     from PIL import Image, ImageDraw
 

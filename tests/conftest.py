@@ -13,6 +13,7 @@ LFO = Path(sys.executable).with_name("lfo")
 
 # The normal suite draws the same examples on every run; a fuzz run can pick another profile.
 settings.register_profile("suite", derandomize=True, deadline=None)
+settings.register_profile("fuzz", derandomize=False, deadline=None, print_blob=True)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "suite"))
 
 try:  # MuJoCo reads MUJOCO_GL when first imported: choose before any test imports it

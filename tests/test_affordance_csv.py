@@ -122,7 +122,7 @@ def test_bad_csv_files(tmp_path, text, problem):
 
 
 def test_missing_or_binary_csv(tmp_path):
-    with pytest.raises(NotFoundError, match="not a file"):
+    with pytest.raises(NotFoundError, match="file does not exist"):
         read_csv(tmp_path / "none.csv", AffordanceDB.shipped().taxonomy)
     bad = tmp_path / "bin.csv"
     bad.write_bytes(b"\xff\xfe\x00\x01")

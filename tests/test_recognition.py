@@ -72,7 +72,7 @@ def test_mismatched_or_broken_checkpoints(trained, tmp_path):
     bad.write_bytes(b"not a checkpoint")
     with pytest.raises(InputError, match="not an lfo checkpoint"):
         Recognizer.load(bad)
-    with pytest.raises(NotFoundError, match="not a file"):
+    with pytest.raises(NotFoundError, match="file does not exist"):
         Recognizer.load(tmp_path / "missing.pt")
     truncated = tmp_path / "cut.pt"
     truncated.write_bytes(trained.save(tmp_path / "full.pt").read_bytes()[:5000])

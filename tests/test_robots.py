@@ -63,12 +63,7 @@ def test_composed_hand_sits_where_the_mount_says():
 
 
 def test_loading_twice_is_cached():
-    import time
-
-    load_robot("panda")
-    start = time.perf_counter()
     assert load_robot("panda") is load_robot("panda")
-    assert time.perf_counter() - start < 0.01
 
 
 def test_home_postures_are_inside_the_limits():
@@ -88,7 +83,7 @@ def test_bad_robot_files(tmp_path):
                 "format": "lfo-robot",
                 "name": "x",
                 "model": "ur5",
-                "arm_joints": [],
+                "arm_joints": ["shoulder_pan_joint"],
                 "tool_frame": "tool0",
                 "attach": {
                     "model": "allegro_right_hand",

@@ -218,7 +218,7 @@ def test_cli_teach_export_render(tmp_path, image):
     for args, code, message in [
         (["--instruction", "Pick up the apple", "--robot", "kuka"], 3, "unknown robot"),
         (["--instruction", "Pick up the apple", "--object-pose", "1 2"], 2, "--object-pose"),
-        (["--image", str(tmp_path / "none.png"), "--instruction", "Pick up the apple"], 3, "not a file"),
+        (["--image", str(tmp_path / "none.png"), "--instruction", "Pick up the apple"], 3, "file does not exist"),
         (["--instruction", "Pick up the apple", "--object-pose", "3 0 0"], 4, "NOT feasible"),
         (["--instruction", ""], 2, "--instruction"),
     ]:

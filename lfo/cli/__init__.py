@@ -34,7 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from lfo.errors import LfoError
+    from lfo.errors import EXIT_INPUT, LfoError
 
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -51,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except Exception as err:  # a bug in lfo, not the user's fault: say so in one line
+        if isinstance(err, OSError) and err.filename is not None:  # the system refused a file: permission, disk full
+            print(f"lfo: error: {err.filename}: {(err.strerror or str(err)).lower()}", file=sys.stderr)
+            return EXIT_INPUT
         if os.environ.get("LFO_DEBUG"):
             raise
         print(f"lfo: internal error: {type(err).__name__}: {err} (set LFO_DEBUG=1 for a traceback)", file=sys.stderr)

@@ -46,7 +46,9 @@ def register(commands) -> None:
 
 
 def run_experiment(args) -> int:
-    from lfo.errors import InputError
+    import math
+
+    from lfo.errors import InputError, NotFoundError
     from lfo.experiments import paper
 
     try:
@@ -65,8 +67,13 @@ def run_experiment(args) -> int:
             raise InputError(f"{flag} must be at least 1, got {value}")
     if not sizes or min(sizes) < 1:
         raise InputError("--sizes must list positive integers")
-    if not args.concentration > 0:
-        raise InputError("--concentration must be positive")
+    if not (args.concentration > 0 and math.isfinite(args.concentration)):
+        raise InputError(f"--concentration must be a positive number, got {args.concentration}")
+    for flag, folder in (("--out", args.out), ("--data", args.data)):
+        if folder and os.path.exists(folder) and not os.path.isdir(folder):
+            raise InputError(f"{flag} {folder}: exists and is not a folder")
+    if args.model and not os.path.isfile(args.model):
+        raise NotFoundError(f"--model {args.model}: file does not exist")
     config = paper.ExperimentConfig(
         out=args.out,
         data=args.data,

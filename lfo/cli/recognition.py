@@ -47,13 +47,22 @@ def register(commands) -> None:
 
 
 def run_train(args) -> int:
-    from lfo.errors import InputError
+    import math
+
+    from lfo.atomic import check_writable
+    from lfo.errors import InputError, NotFoundError
     from lfo.recognition.train import TrainConfig, train_on_dataset
 
     if not 32 <= args.size <= 512:
         raise InputError(f"--size must be in [32, 512] pixels, got {args.size}")
-    if args.epochs < 1 or args.batch < 1 or args.patience < 1 or not args.lr > 0:
-        raise InputError("--epochs, --batch and --patience must be at least 1 and --lr positive")
+    for flag, value in (("--epochs", args.epochs), ("--batch", args.batch), ("--patience", args.patience)):
+        if value < 1:
+            raise InputError(f"{flag} must be at least 1, got {value}")
+    if not (args.lr > 0 and math.isfinite(args.lr)):
+        raise InputError(f"--lr must be a positive number, got {args.lr}")
+    if args.weights and not os.path.isfile(args.weights):
+        raise NotFoundError(f"--weights {args.weights}: file does not exist")
+    check_writable(args.output)  # before minutes of training, not after
     config = TrainConfig(
         backbone=args.backbone,
         input_size=args.size,

@@ -89,7 +89,13 @@ def run_teach(args) -> int:
     if args.image is not None and not os.path.isfile(args.image):
         from lfo.errors import NotFoundError
 
-        raise (InputError if os.path.exists(args.image) else NotFoundError)(f"image {args.image}: not a file")
+        if os.path.exists(args.image):
+            raise InputError(f"image {args.image}: is a directory (use --batch for many images)")
+        raise NotFoundError(f"image {args.image}: file does not exist")
+    if args.output:
+        from lfo.atomic import check_writable
+
+        check_writable(args.output)
     teacher = Teacher(resolve_db(args.db), args.model)
     result = teacher.teach(
         args.image, args.instruction, args.robot, _scene(args), kind=args.kind, grasp_type=args.grasp_type

@@ -59,7 +59,12 @@ properties:
     required: [instruction, parse, image, object_pose_source]
     properties:
       instruction: {type: string}
-      parse: {type: object, required: [verb, task, object], properties: {task: {enum: [grasp, pick, bring, place, release, open, rotate, pour, wipe, unknown]}}}
+      parse:
+        type: object
+        required: [verb, task, object]
+        properties:
+          task: {enum: [grasp, pick, bring, place, release, open, rotate, pour, wipe, unknown]}
+          attributes: {type: array, items: {type: string}}
       image:
         type: [object, "null"]
         properties:
@@ -104,18 +109,26 @@ properties:
     items: {type: object, required: [rank, candidate, reason], properties: {rank: {type: integer}, candidate: {type: string}, reason: {type: string}}}
   skills:
     type: array
+    minItems: 1
+    contains: {type: object, properties: {skill: {const: GRASP}}, required: [skill]}
+    maxContains: 1
     items:
       type: object
       required: [skill, waypoints]
       properties:
         skill: {enum: [GRASP, PICK, BRING, PLACE, ROTATE, WIPE, OPEN, RELEASE]}
-        waypoints: {type: array, items: {$ref: "#/$defs/waypoint"}}
+        waypoints: {type: array, items: {$ref: "#/$defs/waypoint"}, minItems: 1}
       allOf:
         - if: {properties: {skill: {const: GRASP}}}
           then:
             required: [grasp_type, feix, coarse_class, grasp_class, approach_direction, standoff_m, pregrasp_pose,
                        grasp_pose, pregrasp_hand, grasp_hand, grip, span_m]
             properties:
+              grasp_type: {type: string, minLength: 1}
+              feix: {type: [integer, string]}
+              grasp_class: {type: string}
+              grip: {type: string}
+              span_m: {type: number, minimum: 0}
               approach_direction: {$ref: "#/$defs/vec3"}
               standoff_m: {type: number, minimum: 0}
               pregrasp_pose: {$ref: "#/$defs/pose"}
@@ -128,3 +141,17 @@ properties:
           then:
             required: [depart_direction]
             properties: {depart_direction: {$ref: "#/$defs/vec3"}}
+        - if: {properties: {skill: {enum: [PICK, OPEN]}}}
+          then:
+            required: [detach_direction]
+            properties: {detach_direction: {$ref: "#/$defs/vec3"}}
+        - if: {properties: {skill: {const: PLACE}}}
+          then:
+            required: [attach_direction]
+            properties: {attach_direction: {$ref: "#/$defs/vec3"}}
+        - if: {properties: {skill: {const: ROTATE}}}
+          then:
+            required: [rotation_center_m, rotation_axis]
+            properties:
+              rotation_center_m: {$ref: "#/$defs/vec3"}
+              rotation_axis: {$ref: "#/$defs/vec3"}

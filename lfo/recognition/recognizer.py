@@ -132,7 +132,9 @@ class Recognizer:
         else:
             p = Path(path)
             if not p.is_file():
-                raise (InputError if p.exists() else NotFoundError)(f"model {p}: not a file")
+                if p.exists():
+                    raise InputError(f"model {p}: is a directory, expected a checkpoint file")
+                raise NotFoundError(f"model {p}: file does not exist")
             data, name = p.read_bytes(), str(p)
         try:
             payload = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)

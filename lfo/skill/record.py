@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -171,7 +172,27 @@ def validate(record: Any, source: str) -> dict:
             or None
         )
         raise ValidationError(source, None, where, first.message)
+    bad = _non_finite(record, "")
+    if bad is not None:  # JSON Schema's "number" admits NaN and inf; a robot must never get one
+        raise ValidationError(source, None, bad, "is not a finite number")
     return record
+
+
+def _non_finite(value: Any, where: str) -> str | None:
+    """Path of the first NaN or infinite number inside ``value``, else None."""
+    if isinstance(value, float):
+        return None if math.isfinite(value) else where
+    if isinstance(value, dict):
+        items = ((f"{where}.{k}" if where else str(k), v) for k, v in value.items())
+    elif isinstance(value, list):
+        items = ((f"{where}[{i}]", v) for i, v in enumerate(value))
+    else:
+        return None
+    for path, item in items:
+        found = _non_finite(item, path)
+        if found is not None:
+            return found
+    return None
 
 
 def save_record(record: dict, path: str | Path) -> Path:

@@ -112,10 +112,8 @@ class Teacher:
         else:
             label = key or (object_name or "object").strip().replace(" ", "_") or "object"
             obj = generic_object(label, scene.size_scale)
-            flags.append(
-                f"object {object_name!r} is not in the object catalog: planned on a "
-                f"{GENERIC_SIZE * 100:.0f} cm box stand-in"
-            )
+            what = f"object {object_name!r} is not in the object catalog" if object_name else "no object was named"
+            flags.append(f"{what}: planned on a {GENERIC_SIZE * 100:.0f} cm box stand-in")
         if parsed.laterality == "left":
             flags.append("the instruction asks for the left hand; the sample robots have one (right) hand")
         robot = load_robot(robot_name)

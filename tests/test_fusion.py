@@ -1,3 +1,5 @@
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -141,3 +143,27 @@ def test_uniform_only_is_seeded_and_stays_on_the_support():
         decide("uniform", uniform=uniform)
     with pytest.raises(InputError, match="unknown method"):
         decide("image+text", np.ones(G))
+
+
+EXTREMES = [0.0, 5e-324, 1e-310, 1e-200, 1e-30, 0.5, 1.0, 1e30, 1e300]
+
+
+@given(
+    st.lists(st.sampled_from(EXTREMES), min_size=13, max_size=13),
+    st.lists(st.sampled_from(EXTREMES), min_size=13, max_size=13),
+    st.one_of(st.none(), st.lists(st.sampled_from(EXTREMES[1:]), min_size=13, max_size=13)),
+)
+def test_extreme_probabilities_give_a_distribution_or_a_clear_error(pi, po, prior):
+    """Zeros, denormals and huge values: never NaN, and the answer stays on the affordance's support."""
+    try:
+        result = fuse(pi, po, prior)
+    except InputError as err:
+        assert "no probability mass" in str(err)
+        assert sum(pi) == 0 or sum(po) == 0
+        return
+    post = result.posterior
+    assert np.all(np.isfinite(post)) and np.all(post >= 0)
+    assert math.isclose(post.sum(), 1.0, rel_tol=1e-9)
+    assert po[int(post.argmax())] > 0  # the fused answer is a type the object affords
+    both = [a > 0 and b > 0 for a, b in zip(pi, po, strict=True)]
+    assert bool(result.affordance_only) == (not any(both))

@@ -125,3 +125,49 @@ def test_cli_ik():
     assert r.returncode == 3 and "panda_hand_tcp" in r.stderr
     r = run_lfo("ik", "--robot", "panda", "--target", "0.4 0.1 0.4 0 1.0004 0 0")
     assert r.returncode == 0 and "normalised" in r.stderr
+
+
+def _quat_wxyz(R):
+    x, y, z, w = pin.Quaternion(R).coeffs()
+    return np.array([w, x, y, z])
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5_allegro"])
+def test_singular_and_limit_configurations_are_solved_or_reported(name):
+    """Targets made by a stretched-out (singular) arm, by joints at their limits, and seeds there."""
+    robot = load_robot(name)
+    lo, hi = robot.lower[robot.arm_q], robot.upper[robot.arm_q]
+    configs = {
+        "all arm joints zero": np.zeros(len(robot.arm_q)),
+        "lower limits": lo + 1e-9,
+        "upper limits": hi - 1e-9,
+        "alternating limits": np.where(np.arange(len(lo)) % 2 == 0, lo, hi),
+    }
+    for label, arm in configs.items():
+        q = robot.home.copy()
+        q[robot.arm_q] = np.clip(arm, lo, hi)
+        R, p = robot.fk(q)
+        for seed in (None, q):  # from home, and seeded exactly at the singular / limit posture
+            r = solve(robot, p, _quat_wxyz(R), seed_q=seed, time_budget=0.05, rng=0)
+            assert np.all(np.isfinite(r.q)) and robot.in_limits(r.q), label
+            assert np.isfinite(r.position_error) and np.isfinite(r.rotation_error), label
+            assert r.converged, f"{label}: {r.reason}"
+            np.testing.assert_allclose(robot.fk(r.q)[1], p, atol=1e-5)
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5_allegro"])
+def test_targets_beyond_the_reach_fail_cleanly(name):
+    robot = load_robot(name)
+    rng = np.random.default_rng(0)
+    reach = 0.0
+    for _ in range(3000):  # the furthest the tool frame gets from the base origin
+        q = robot.home.copy()
+        q[robot.arm_q] = rng.uniform(robot.lower[robot.arm_q], robot.upper[robot.arm_q])
+        reach = max(reach, float(np.linalg.norm(robot.fk(q)[1])))
+    for extra in (0.05, 0.3, 1.0):
+        for direction in ([1, 0, 0], [0, -1, 0], [0.6, 0, 0.8], [0, 0, 1]):
+            target = (reach + extra) * np.asarray(direction, dtype=float)
+            r = solve(robot, target, [0, 1, 0, 0], time_budget=0.02, rng=0)
+            assert not r.converged and r.reason in ("unreachable", "time_budget", "iteration_cap")
+            assert np.all(np.isfinite(r.q)) and robot.in_limits(r.q)
+            assert r.position_error > 0.5 * extra

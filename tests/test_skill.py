@@ -267,3 +267,33 @@ def test_cli_demo(tmp_path):
     for name in ("demonstration.png", "panda.yaml", "ur5_allegro.yaml", "panda.ites.json", "ur5_allegro.png"):
         assert (tmp_path / "demo" / name).exists(), name
     assert "power_sphere" in r.stdout
+
+
+@pytest.mark.parametrize("robot", ["panda", "ur5_allegro"])
+def test_objects_at_the_workspace_edge_give_flagged_records_without_nan(teacher, image, robot, tmp_path):
+    """From the robot's feet to well out of reach, and on a tilted or high support."""
+    poses = [
+        "0.0 0.0 0.0",  # inside the robot's base
+        "0.15 0.0 0.0",
+        "0.5 0.05 0.0",
+        "0.75 0.0 0.0",
+        "0.85 0.3 0.0",
+        "0.95 0.0 0.1",
+        "1.2 0.0 0.0",
+        "0.5 0.0 1.2",  # high above the shoulder
+        "0.5 0.0 -0.6",  # below the base
+        "0.6 0.0 0.0 0.7071068 0.7071068 0 0",  # lying on its side
+    ]
+    feasible = []
+    for i, text in enumerate(poses):
+        result = teacher.teach(image, "Pick up the mug", robot, scene_from_pose(text), grasp_type="large_diameter")
+        record = result.record
+        path = save_record(record, tmp_path / f"edge_{i}.yaml")  # validation refuses NaN and inf
+        assert load_record(path) == json.loads(json.dumps(record))
+        waypoints = [wp for s in record["skills"] for wp in s["waypoints"]]
+        reached = bool(waypoints) and all(wp["ik"]["converged"] for wp in waypoints)
+        assert record["feasible"] == reached, text
+        if not record["feasible"]:
+            assert record["rejected_candidates"] and "no feasible grasp candidate" in record["flags"], text
+        feasible.append(record["feasible"])
+    assert feasible[2] and not feasible[6]  # the default spot is reachable, 1.2 m out is not

@@ -40,6 +40,7 @@ $defs:
       hand: {enum: [open, closed]}
       q: {type: array, items: {type: number}}
       ik: {$ref: "#/$defs/ik"}
+  grasp_skill: {type: object, properties: {skill: {const: GRASP}}, required: [skill]}
   posture:
     type: object
     required: [joint_names, positions]
@@ -47,6 +48,8 @@ $defs:
       joint_names: {type: array, items: {type: string}}
       positions: {type: array, items: {type: number}}
       efforts: {type: array, items: {type: number}}
+if: {properties: {feasible: {const: true}}, required: [feasible]}
+then: {properties: {skills: {minItems: 1, contains: {$ref: "#/$defs/grasp_skill"}}}}
 properties:
   format: {const: lfo-skill-record}
   version: {const: 1}
@@ -109,8 +112,8 @@ properties:
     items: {type: object, required: [rank, candidate, reason], properties: {rank: {type: integer}, candidate: {type: string}, reason: {type: string}}}
   skills:
     type: array
-    minItems: 1
-    contains: {type: object, properties: {skill: {const: GRASP}}, required: [skill]}
+    contains: {$ref: "#/$defs/grasp_skill"}
+    minContains: 0
     maxContains: 1
     items:
       type: object

@@ -155,9 +155,9 @@ def parse_entry(key: Any, raw: Any, taxonomy: Taxonomy, source: str) -> Affordan
         key=key,
         varied=validate_distribution(raw["varied"], taxonomy, source, key),
         synonyms=tuple(s.strip() for s in synonyms),
-        label=raw.get("label"),
-        notes=raw.get("notes"),
-        provenance=raw.get("provenance"),
+        label=raw.get("label") or None,  # an empty text is no text: saving drops it too
+        notes=raw.get("notes") or None,
+        provenance=raw.get("provenance") or None,
         assumed=bool(raw.get("assumed", False)),
     )
 

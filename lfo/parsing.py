@@ -131,6 +131,7 @@ def default_vocabulary() -> Vocabulary:
     return Vocabulary(verbs, tasks, roles, frozenset(data["particles"]))
 
 
+MAX_INSTRUCTION_LENGTH = 1000
 _PRONOUNS = ("it", "them", "this", "that", "these", "those")
 
 
@@ -143,6 +144,10 @@ def parse_instruction(text: str, db=None, vocabulary: Vocabulary | None = None) 
     """
     if not isinstance(text, str) or not text.strip():
         raise InputError("instruction is empty")
+    if len(text) > MAX_INSTRUCTION_LENGTH:
+        raise InputError(
+            f"instruction is {len(text)} characters long, at most {MAX_INSTRUCTION_LENGTH} (one spoken command)"
+        )
     if db is None:
         from lfo.affordance import AffordanceDB
 

@@ -10,11 +10,12 @@ import copy
 import json
 import math
 import os
+import re
 
 import numpy as np
 import pytest
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
@@ -57,7 +58,9 @@ def test_parser_never_crashes_and_names_only_what_was_said(instruction):
         parsed = parse_instruction(instruction, DB)
     except LfoError as err:
         assert "\n" not in str(err)
+        event("refused")
         return
+    event(f"parsed, object {'matched' if parsed.object_match and parsed.object_match.found else 'not matched'}")
     assert parsed.task in TASKS
     if parsed.object is not None:
         assert all(w in instruction.lower().replace("’", "'") for w in parsed.object.split())
@@ -73,7 +76,9 @@ def test_matcher_returns_a_consistent_match_for_any_name(name):
         m = DB.match(name)
     except LfoError as err:  # a name without letters or digits
         assert "\n" not in str(err)
+        event("refused")
         return
+    event(m.method)
     assert m.method in ("exact", "normalised", "synonym", "fuzzy", "ambiguous", "none")
     assert 0.0 <= m.score <= 1.0
     assert m.found == (m.key is not None) and (m.key is None or m.key in DB)
@@ -84,6 +89,9 @@ def test_matcher_returns_a_consistent_match_for_any_name(name):
     assert key and key == key.lower() and " " not in key
 
 
+distributions = st.lists(st.floats(0.01, 1.0), min_size=1, max_size=len(TAX)).map(
+    lambda ps: {g: p / sum(ps) for g, p in zip(TAX.ids, ps, strict=False)}
+)
 grasp_names = st.sampled_from(list(TAX.ids) + ["PowerSphere", "power sphere", "bogus", ""])
 scalars = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),
@@ -92,21 +100,32 @@ scalars = st.one_of(
     st.booleans(),
     st.none(),
 )
+
+
+def mostly(good, bad):
+    """``good`` nine times in ten: enough well-formed input to get past the first check."""
+    return st.integers(0, 9).flatmap(lambda i: bad if i == 0 else good)
+
+
+keys = st.from_regex(r"[a-z][a-z0-9]{0,7}(_[a-z0-9]{1,5}){0,2}", fullmatch=True)
 raw_entry = st.fixed_dictionaries(
-    {},
+    {"varied": mostly(distributions, st.one_of(st.dictionaries(grasp_names, scalars, max_size=5), scalars))},
     optional={
-        "varied": st.one_of(st.dictionaries(grasp_names, scalars, max_size=5), scalars),
-        "synonyms": st.one_of(st.lists(st.text(max_size=10), max_size=3), scalars),
-        "label": scalars,
-        "notes": scalars,
-        "assumed": scalars,
-        "provenance": scalars,
+        "synonyms": mostly(st.lists(st.text(max_size=10), max_size=3), scalars),
+        "label": mostly(st.text(max_size=10), scalars),
+        "notes": mostly(st.text(max_size=20), scalars),
+        "assumed": mostly(st.booleans(), scalars),
+        "provenance": mostly(st.text(max_size=20), scalars),
         "bogus_field": scalars,
     },
 )
-raw_db = st.fixed_dictionaries(
-    {"objects": st.one_of(st.dictionaries(st.text(max_size=12), raw_entry, max_size=4), scalars)},
-    optional={"format": st.sampled_from(["lfo-affordance", "other"]), "version": st.sampled_from([1, 2, "1"])},
+objects = st.dictionaries(mostly(keys, st.text(max_size=12)), raw_entry, max_size=4)
+raw_db = st.fixed_dictionaries(  # mostly well-formed around the edges, so the entries get exercised
+    {"objects": mostly(objects, scalars)},
+    optional={
+        "format": st.sampled_from(["lfo-affordance"] * 4 + ["other"]),
+        "version": st.sampled_from([1, 1, 1, 1, 2, "1"]),
+    },
 )
 
 
@@ -117,7 +136,9 @@ def test_affordance_loader_accepts_only_valid_databases(data):
         db = AffordanceDB.from_dict(data, "fuzz.yaml")
     except LfoError as err:
         assert str(err).startswith("fuzz.yaml")
+        event("refused")
         return
+    event(f"loaded ({len(db)} entries)")
     for entry in db.entries.values():  # what loads is a distribution over known types
         assert math.isclose(sum(entry.varied.values()), 1.0, abs_tol=1e-6)
         assert all(g in TAX.ids and 0 < p <= 1 for g, p in entry.varied.items())
@@ -134,11 +155,16 @@ def test_affordance_yaml_text_never_crashes_the_loader(source):
         assert "\n" not in str(err)
 
 
-cells = st.one_of(st.sampled_from(["0", "0.5", "1", "nan", "-1", "", "x", "1e309", "0.25"]), st.text(max_size=5))
+cells = st.one_of(
+    st.sampled_from(["0", "0.5", "1", "0.25", "0.75"]),
+    st.sampled_from(["nan", "-1", "", "x", "1e309", "inf"]),
+    st.text(max_size=5),
+)
+row_names = st.one_of(st.sampled_from(list(TAX.ids) + [g.label for g in TAX]), st.text(max_size=8))
 csv_text = st.one_of(
     st.text(max_size=300),
-    st.lists(st.lists(cells, min_size=1, max_size=4).map(",".join), max_size=6).map(
-        lambda rows: "\n".join(["grasp type,Mug,Apple"] + [f"{g},{r}" for g, r in zip(TAX.ids, rows, strict=False)])
+    st.lists(st.tuples(row_names, st.lists(cells, min_size=2, max_size=2)), max_size=6).map(
+        lambda rows: "\n".join([",Mug,Apple"] + [",".join([g, *values]) for g, values in rows])
     ),
 )
 
@@ -154,7 +180,9 @@ def test_affordance_csv_reader_never_crashes(tmp_path, source):
         columns = read_csv(path, TAX)
     except LfoError as err:
         assert "\n" not in str(err)
+        event("refused")
         return
+    event("read")
     for _column, values in columns:
         assert all(isinstance(v, float) for v in values.values())
 
@@ -165,11 +193,6 @@ def _encodable(s: str) -> bool:
         return True
     except UnicodeEncodeError:
         return False
-
-
-distributions = st.lists(st.floats(0.01, 1.0), min_size=1, max_size=len(TAX)).map(
-    lambda ps: {g: p / sum(ps) for g, p in zip(TAX.ids, ps, strict=False)}
-)
 
 
 @fuzz
@@ -243,7 +266,9 @@ def test_record_loader_rejects_every_broken_record_cleanly(record, tmp_path, dat
         checked = validate(mutated, "fuzz.yaml")
     except LfoError as err:
         assert str(err).startswith("fuzz.yaml") and "\n" not in str(err)
+        event("refused")
         return
+    event("still valid: exported")
     for fmt in FORMATS:  # what validates, every exporter writes, without NaN
         out = export(checked, fmt)
         assert "NaN" not in out and "Infinity" not in out and ".nan" not in out
@@ -271,3 +296,34 @@ def test_exporters_write_every_valid_record(record, data):
         parsed = json.loads(out) if out.lstrip().startswith(("{", "[")) else yaml.safe_load(out)
         assert parsed
         assert "NaN" not in out and ".nan" not in out
+
+
+# -- what the fuzz run found, kept as regression tests -------------------------------------------
+@pytest.mark.parametrize(
+    "path, value, words",
+    [
+        (("skills", 1, "detach_direction"), None, "detach_direction"),  # exporters raised TypeError
+        (("skills", 1, "detach_direction"), [], "detach_direction"),  # IndexError
+        (("skills", 1, "detach_direction"), ":", "detach_direction"),  # ValueError
+        (("skills", 0, "grasp_type"), None, "grasp_type"),  # AttributeError in tasqsym
+        (("skills", 0, "waypoints"), [], "waypoints"),
+        (("object", "pose", "position", 0), float("nan"), "'object.pose.position[0]': is not a finite number"),
+        (("skills", 0, "standoff_m"), float("inf"), "standoff_m"),
+    ],
+)
+def test_found_records_that_passed_the_schema_but_crashed_an_exporter(record, path, value, words):
+    with pytest.raises(LfoError, match=re.escape(words)):
+        validate(_set(record, path, value), "found.yaml")
+
+
+def test_found_csv_columns_that_imported_as_other_keys(tmp_path):
+    db = AffordanceDB({k: AffordanceEntry(k, {"tripod": 1.0}) for k in ("a_0", "a0", "b_0")})
+    path = tmp_path / "x.csv"
+    path.write_text(export_csv(db, "varied"), encoding="utf-8")
+    assert import_csv(AffordanceDB({}), path)[0].keys() == ["a_0", "a0", "b_0"]
+
+
+def test_found_empty_label_did_not_survive_a_save():
+    db = AffordanceDB.from_dict({"objects": {"cup": {"varied": {"tripod": 1.0}, "label": ""}}}, "x")
+    again = AffordanceDB.from_dict(parse_yaml(yaml.safe_dump(db.to_dict()), "y"), "y")
+    assert again.entries == db.entries and db.entries["cup"].label is None

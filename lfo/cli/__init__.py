@@ -9,10 +9,17 @@ import sys
 from lfo import __version__
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: the problem and where to read more, not the whole usage."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from lfo.cli import affordance, demo, experiment, files, recognition, robots, skill, synth, text
 
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="lfo",
         description="Turn robot-teaching demonstrations (first-person grasp image + verbal instruction) "
         "into robot grasp skills.",

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 
+from lfo.cli.values import integer, positive, seed
+
 NAMES = ("dataset-size", "five-methods", "heterogeneity", "mimed")
 
 
@@ -21,33 +23,35 @@ def register(commands) -> None:
     p.add_argument(
         "--model", metavar="CKPT", help="use this CNN instead of training one (five-methods, heterogeneity, mimed)"
     )
-    p.add_argument("--size", type=int, default=128, help="image size in pixels (default 128)")
-    p.add_argument("--per-pair-train", type=int, default=60, help="training images per (object, grasp) pair")
-    p.add_argument("--per-pair-test", type=int, default=40, help="test pool images per (object, grasp) pair")
-    p.add_argument("--sets", type=int, default=100, help="number of random test datasets (default 100)")
-    p.add_argument("--per-object", type=int, default=100, help="images per object in a test dataset (default 100)")
+    p.add_argument("--size", type=integer(16, 1024), default=128, help="image size in pixels (default 128)")
+    p.add_argument("--per-pair-train", type=integer(1), default=60, help="training images per (object, grasp) pair")
+    p.add_argument("--per-pair-test", type=integer(1), default=40, help="test pool images per (object, grasp) pair")
+    p.add_argument("--sets", type=integer(1), default=100, help="number of random test datasets (default 100)")
+    p.add_argument(
+        "--per-object", type=integer(1), default=100, help="images per object in a test dataset (default 100)"
+    )
     p.add_argument(
         "--concentration",
-        type=float,
+        type=positive,
         default=10.0,
         help="Dirichlet concentration of each test dataset's grasp frequencies around the reference affordance",
     )
     p.add_argument("--sizes", default="10,50,100,500,1000", help="dataset-size: training images per grasp type")
-    p.add_argument("--size-test-sets", type=int, default=10, help="dataset-size: test sets per CNN")
-    p.add_argument("--size-test-per-type", type=int, default=100, help="dataset-size: test images per grasp type")
-    p.add_argument("--epochs", type=int, default=30)
-    p.add_argument("--patience", type=int, default=3)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1), help="render processes")
-    p.add_argument("--threads", type=int, default=os.cpu_count(), help="torch CPU threads")
+    p.add_argument("--size-test-sets", type=integer(1), default=10, help="dataset-size: test sets per CNN")
+    p.add_argument(
+        "--size-test-per-type", type=integer(1), default=100, help="dataset-size: test images per grasp type"
+    )
+    p.add_argument("--epochs", type=integer(1), default=30)
+    p.add_argument("--patience", type=integer(1), default=3)
+    p.add_argument("--seed", type=seed, default=0)
+    p.add_argument("--workers", type=integer(1), default=min(2, os.cpu_count() or 1), help="render processes")
+    p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")
     p.add_argument("--quick", action="store_true", help="the same code at toy size, in seconds")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(run=run_experiment)
 
 
 def run_experiment(args) -> int:
-    import math
-
     from lfo.errors import InputError, NotFoundError
     from lfo.experiments import paper
 
@@ -55,20 +59,8 @@ def run_experiment(args) -> int:
         sizes = tuple(int(s) for s in args.sizes.split(",") if s.strip())
     except ValueError:
         raise InputError(f"--sizes: {args.sizes!r} is not a comma-separated list of integers") from None
-    positive = {
-        "--sets": args.sets,
-        "--per-object": args.per_object,
-        "--per-pair-train": args.per_pair_train,
-        "--per-pair-test": args.per_pair_test,
-        "--epochs": args.epochs,
-    }
-    for flag, value in positive.items():
-        if value < 1:
-            raise InputError(f"{flag} must be at least 1, got {value}")
     if not sizes or min(sizes) < 1:
         raise InputError("--sizes must list positive integers")
-    if not (args.concentration > 0 and math.isfinite(args.concentration)):
-        raise InputError(f"--concentration must be a positive number, got {args.concentration}")
     for flag, folder in (("--out", args.out), ("--data", args.data)):
         if folder and os.path.exists(folder) and not os.path.isdir(folder):
             raise InputError(f"{flag} {folder}: exists and is not a folder")

@@ -6,6 +6,7 @@ import os
 import sys
 
 from lfo.cli.output import emit_json, table
+from lfo.cli.values import integer, positive, seed
 
 
 def register(commands) -> None:
@@ -15,19 +16,19 @@ def register(commands) -> None:
     p.add_argument("dataset", help="manifest.csv (lfo synth) or a folder in the sample code's layout")
     p.add_argument("-o", "--output", required=True, help="checkpoint file to write")
     p.add_argument("--backbone", choices=BACKBONES, default="resnet18")
-    p.add_argument("--size", type=int, default=128, help="input size in pixels (default 128)")
-    p.add_argument("--epochs", type=int, default=30, help="at most this many epochs (default 30)")
+    p.add_argument("--size", type=integer(32, 512), default=128, help="input size in pixels (default 128)")
+    p.add_argument("--epochs", type=integer(1), default=30, help="at most this many epochs (default 30)")
     p.add_argument(
-        "--patience", type=int, default=3, help="stop after this many epochs without a better valid accuracy"
+        "--patience", type=integer(1), default=3, help="stop after this many epochs without a better valid accuracy"
     )
-    p.add_argument("--batch", type=int, default=32)
-    p.add_argument("--lr", type=float, default=1e-3)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--threads", type=int, default=os.cpu_count(), help="torch CPU threads")
+    p.add_argument("--batch", type=integer(1), default=32)
+    p.add_argument("--lr", type=positive, default=1e-3)
+    p.add_argument("--seed", type=seed, default=0)
+    p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")
     p.add_argument("--weights", metavar="FILE", help="local backbone weights to start from (e.g. ImageNet)")
     p.add_argument("--freeze-backbone", action="store_true", help="train only the head (the sample code's way)")
     p.add_argument("--no-flip", action="store_true", help="no random horizontal reflection")
-    p.add_argument("--per-type", type=int, help="use at most N training images per grasp type")
+    p.add_argument("--per-type", type=integer(1), help="use at most N training images per grasp type")
     p.add_argument("--half", action="store_true", help="store the weights in float16 (half the file size)")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(run=run_train)
@@ -47,19 +48,10 @@ def register(commands) -> None:
 
 
 def run_train(args) -> int:
-    import math
-
     from lfo.atomic import check_writable
-    from lfo.errors import InputError, NotFoundError
+    from lfo.errors import NotFoundError
     from lfo.recognition.train import TrainConfig, train_on_dataset
 
-    if not 32 <= args.size <= 512:
-        raise InputError(f"--size must be in [32, 512] pixels, got {args.size}")
-    for flag, value in (("--epochs", args.epochs), ("--batch", args.batch), ("--patience", args.patience)):
-        if value < 1:
-            raise InputError(f"{flag} must be at least 1, got {value}")
-    if not (args.lr > 0 and math.isfinite(args.lr)):
-        raise InputError(f"--lr must be a positive number, got {args.lr}")
     if args.weights and not os.path.isfile(args.weights):
         raise NotFoundError(f"--weights {args.weights}: file does not exist")
     check_writable(args.output)  # before minutes of training, not after

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from lfo.cli.output import emit_json, table
+from lfo.cli.values import positive
 
 EXIT_UNREACHABLE = 4
 
@@ -34,7 +35,7 @@ def register(commands) -> None:
     p.add_argument("--backend", choices=BACKENDS, default="pinocchio")
     p.add_argument("--seed-q", metavar='"q1 q2 ..."', help="seed configuration, all model.nq values (default: home)")
     p.add_argument("--hand", metavar="J=V,...", help="hand joints held during the solve")
-    p.add_argument("--budget", type=float, default=0.05, help="time budget in seconds (default 0.05)")
+    p.add_argument("--budget", type=positive, default=0.05, help="time budget in seconds (default 0.05)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run_ik)
 

@@ -6,6 +6,7 @@ import os
 import sys
 
 from lfo.cli.output import emit_json, table
+from lfo.cli.values import integer
 
 
 def register(commands) -> None:
@@ -34,8 +35,8 @@ def register(commands) -> None:
     p.add_argument("--grasp-type", help="skip recognition and use this grasp type")
     p.add_argument("--db", metavar="FILE", help="affordance database")
     p.add_argument("-o", "--output", help="record file (single) or folder (--batch)")
-    p.add_argument("--workers", type=int, default=1, help="processes for --batch")
-    p.add_argument("--limit", type=int, help="--batch: only the first N demonstrations")
+    p.add_argument("--workers", type=integer(1), default=1, help="processes for --batch")
+    p.add_argument("--limit", type=integer(1), help="--batch: only the first N demonstrations")
     p.add_argument("--json", action="store_true", help="print the record (single) or the summary (batch)")
     p.set_defaults(run=run_teach)
 
@@ -58,7 +59,7 @@ def register(commands) -> None:
     p = commands.add_parser("render", help="picture of a record's robot at pre-grasp, grasp and release")
     p.add_argument("record")
     p.add_argument("-o", "--output", required=True, help="PNG file")
-    p.add_argument("--size", type=int, default=320)
+    p.add_argument("--size", type=integer(64, 2048), default=320)
     p.set_defaults(run=run_render)
 
 

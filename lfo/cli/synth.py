@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 
+from lfo.cli.values import integer, seed
+
 
 def register(commands) -> None:
     from lfo.synth.sets import SET_NAMES
@@ -17,10 +19,10 @@ def register(commands) -> None:
     )
     p.add_argument("--set", required=True, choices=SET_NAMES, help="which set to render")
     p.add_argument("--out", required=True, help="output folder (or the PNG file with --preview)")
-    p.add_argument("--per-pair", type=int, default=20, help="images per (object, grasp type) pair (default 20)")
-    p.add_argument("--size", type=int, default=128, help="image size in pixels (default 128)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1), help="render processes")
+    p.add_argument("--per-pair", type=integer(1), default=20, help="images per (object, grasp type) pair (default 20)")
+    p.add_argument("--size", type=integer(16, 1024), default=128, help="image size in pixels (default 128)")
+    p.add_argument("--seed", type=seed, default=0, help="random seed (default 0)")
+    p.add_argument("--workers", type=integer(1), default=min(2, os.cpu_count() or 1), help="render processes")
     p.add_argument("--splits", help="split fractions, e.g. train=0.8,valid=0.2 (default: the set's)")
     p.add_argument("--db", metavar="FILE", help="affordance database whose support is rendered")
     p.add_argument("--preview", action="store_true", help="write one contact sheet PNG to --out instead")

@@ -92,7 +92,7 @@ def run_recognize(args) -> int:
     db = resolve_db(args.db)
     recognizer = Recognizer.load(args.model)
     object_name = args.object
-    if args.instruction:
+    if args.instruction is not None:
         from lfo.parsing import parse_instruction
 
         object_name = parse_instruction(args.instruction, db).object

@@ -124,8 +124,17 @@ def _batch_items(source: str, robot: str, limit: int | None) -> list[dict]:
     manifest = path / "manifest.csv" if path.is_dir() else path
     if not manifest.is_file():
         raise InputError(f"--batch {source}: no manifest.csv in the folder")
-    with manifest.open(newline="", encoding="utf-8") as f:
-        rows = list(csv.DictReader(f))
+    try:
+        with manifest.open(newline="", encoding="utf-8-sig") as f:
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            columns = reader.fieldnames or []
+    except UnicodeDecodeError as err:
+        raise InputError(f"{manifest}: not UTF-8 text (byte {err.start})") from None
+    if not {"image", "path"} & set(columns):
+        raise InputError(f"{manifest}: no 'image' column (columns: {', '.join(columns) or 'none'})")
+    if not {"instruction", "object"} & set(columns):
+        raise InputError(f"{manifest}: no 'instruction' column (columns: {', '.join(columns)})")
     items = []
     for n, row in enumerate(rows):
         image = row.get("image") or row.get("path")

@@ -23,8 +23,9 @@ import numpy as np
 
 from lfo.errors import InputError
 from lfo.synth.geometry import matrix_from_quat
+from robots import IK_BACKENDS
 
-BACKENDS = ("pinocchio", "mink")
+BACKENDS = IK_BACKENDS
 TOLERANCE = 1e-5  # pose error norm (log6: m and rad mixed), the TRAC-IK criterion
 MAX_REACH = 100.0  # m: a target further from the base frame is a unit mistake, not a pose
 REASON_UNREACHABLE = "unreachable"

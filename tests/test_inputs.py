@@ -207,9 +207,26 @@ def _run_cli(command: str, tmp: Path, f: dict) -> tuple[int, str]:
     return int(code), err.getvalue() + out.getvalue()
 
 
-def _namespace(tmp: Path):
+def _namespace() -> dict:
+    """The names the table's ``py:`` rows call."""
+    import grasp_map.catalog
+    import grasp_map.hand_map
+    import lfo.affordance
+    import lfo.atomic
+    import lfo.fusion
+    import lfo.matching
+    import lfo.parsing
+    import lfo.recognition.images
+    import lfo.recognition.recognizer
+    import lfo.skill.export
+    import lfo.skill.record
+    import lfo.skill.scene
+    import lfo.synth.run
+    import lfo.taxonomy
+    import lfo.userfiles
+    import robots.ik
+    import robots.model
     from lfo.affordance import AffordanceDB, AffordanceEntry
-    from lfo.taxonomy import default_taxonomy
 
     def enter(manager):
         with manager:
@@ -220,13 +237,32 @@ def _namespace(tmp: Path):
         AffordanceDB.load(path).with_entry(AffordanceEntry("kettle", {"medium_wrap": 1.0})).save(path)
         mine.with_entry(AffordanceEntry("ladle", {"tripod": 1.0})).save(path)
 
-    return {**locals(), "np": np, "TAX": default_taxonomy()}
+    modules = {
+        lfo.affordance: ("AffordanceDB", "heterogeneity", "validate_distribution"),
+        lfo.atomic: ("check_writable", "file_lock", "write_atomic"),
+        lfo.fusion: ("fuse",),
+        lfo.matching: ("make_key",),
+        lfo.parsing: ("parse_instruction",),
+        lfo.recognition.images: ("load_image",),
+        lfo.recognition.recognizer: ("Recognizer",),
+        lfo.skill.export: ("export",),
+        lfo.skill.record: ("load_record",),
+        lfo.skill.scene: ("load_scene",),
+        lfo.synth.run: ("render_set",),
+        lfo.userfiles: ("save_file",),
+        robots.ik: ("solve",),
+        robots.model: ("load_robot",),
+        grasp_map.hand_map: ("load_hand_map",),
+        grasp_map.catalog: ("load_catalog",),
+    }
+    names = {name: getattr(module, name) for module, listed in modules.items() for name in listed}
+    return {**names, "enter": enter, "stale_save": stale_save, "np": np, "TAX": lfo.taxonomy.default_taxonomy()}
 
 
 def _run_py(expression: str, tmp: Path, f: dict) -> tuple[int, str]:
     code = _substitute(expression, tmp, f, repr)
     try:
-        eval(code, _namespace(tmp))  # the documented call, as written in the table
+        eval(code, _namespace())  # the documented call, as written in the table
     except LfoError as err:
         return err.exit_code, str(err)
     return 0, "(no error)"

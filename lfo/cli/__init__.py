@@ -37,7 +37,27 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for module in (demo, text, affordance, synth, recognition, experiment, robots, skill, files):
         module.register(commands)
+    _fill_shared_help(parser)
     return parser
+
+
+# Options that mean the same in every command, documented once.
+_SHARED_HELP = {
+    "--json": "print JSON (the contract in the README) instead of tables",
+    "--kind": "affordance kind: varied (the stored distribution, default) or uniform (1/n on its support)",
+    "--quiet": "no progress bars",
+    "--seed": "random seed (default 0); the same seed gives the same result",
+    "--robot": "robot name (lfo robots list) or a robot YAML file",
+}
+
+
+def _fill_shared_help(parser: argparse.ArgumentParser) -> None:
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                _fill_shared_help(sub)
+        elif not action.help and action.option_strings:
+            action.help = _SHARED_HELP.get(action.option_strings[-1])
 
 
 def main(argv: list[str] | None = None) -> int:

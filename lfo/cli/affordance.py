@@ -26,7 +26,7 @@ def register(commands) -> None:
     p.set_defaults(run=run_list)
 
     p = sub.add_parser("init", help="write a copy of the shipped database to FILE, to edit")
-    p.add_argument("file")
+    p.add_argument("file", help="database YAML to create")
     p.add_argument("--force", action="store_true", help="overwrite FILE (the old one is kept as FILE.bak)")
     p.set_defaults(run=run_init)
 
@@ -40,26 +40,26 @@ def register(commands) -> None:
     p.set_defaults(run=run_add)
 
     p = sub.add_parser("set", help="replace (or with --merge, update) an object's distribution")
-    p.add_argument("name")
+    p.add_argument("name", help="the object (key, label or synonym)")
     p.add_argument("values", nargs="+", metavar="G=P", help="grasp type and probability")
     p.add_argument("--merge", action="store_true", help="change only the named types, keep the others")
     _edit_options(p)
     p.set_defaults(run=run_set)
 
     p = sub.add_parser("remove", help="remove an object")
-    p.add_argument("name")
+    p.add_argument("name", help="the object (key, label or synonym)")
     _common(p)
     p.set_defaults(run=run_remove)
 
     p = sub.add_parser("synonym", help="add (or --remove) a synonym of an object")
-    p.add_argument("name")
-    p.add_argument("synonym")
-    p.add_argument("--remove", action="store_true")
+    p.add_argument("name", help="the object (key, label or synonym)")
+    p.add_argument("synonym", help="the other name")
+    p.add_argument("--remove", action="store_true", help="remove the synonym instead")
     _common(p)
     p.set_defaults(run=run_synonym)
 
     p = sub.add_parser("import-csv", help="import a sample-code affordance CSV (creates the database if needed)")
-    p.add_argument("csv")
+    p.add_argument("csv", help="CSV: a grasp-type column, then one column of p(g|o) per object")
     p.add_argument("--renormalize", action="store_true", help="rescale columns that do not sum to 1")
     p.add_argument("--replace", action="store_true", help="update entries that already exist")
     _common(p)
@@ -88,8 +88,8 @@ def _common(p, json: bool = False) -> None:
 
 
 def _edit_options(p) -> None:
-    p.add_argument("--notes")
-    p.add_argument("--provenance")
+    p.add_argument("--notes", help="free text kept with the entry")
+    p.add_argument("--provenance", help="where the numbers come from")
     p.add_argument("--renormalize", action="store_true", help="rescale the values to sum to 1")
     _common(p)
 

@@ -17,7 +17,7 @@ def register(commands) -> None:
         "experiments), trains the CNN (cached) unless --model is given, and writes results.json, "
         "summary.md and PNG plots into --out.",
     )
-    p.add_argument("name", choices=NAMES)
+    p.add_argument("name", choices=NAMES, help="which experiment")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--data", help="folder for rendered sets and trained models (default: OUT/data)")
     p.add_argument(
@@ -41,8 +41,8 @@ def register(commands) -> None:
     p.add_argument(
         "--size-test-per-type", type=integer(1), default=100, help="dataset-size: test images per grasp type"
     )
-    p.add_argument("--epochs", type=integer(1), default=30)
-    p.add_argument("--patience", type=integer(1), default=3)
+    p.add_argument("--epochs", type=integer(1), default=30, help="at most this many training epochs (default 30)")
+    p.add_argument("--patience", type=integer(1), default=3, help="early-stopping patience in epochs (default 3)")
     p.add_argument("--seed", type=seed, default=0)
     p.add_argument("--workers", type=integer(1), default=min(2, os.cpu_count() or 1), help="render processes")
     p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")

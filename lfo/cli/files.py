@@ -11,7 +11,7 @@ def register(commands) -> None:
     p = commands.add_parser(
         "check", help="validate an edited file (affordance database, grasp map, catalog, scene, robot)"
     )
-    p.add_argument("file")
+    p.add_argument("file", help="the YAML file to check")
     p.add_argument("--kind", choices=KINDS, help="what the file is (default: from its 'format:' line)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run_check)

@@ -15,14 +15,14 @@ def register(commands) -> None:
     p = commands.add_parser("train", help="train the grasp-type CNN on a labelled image set")
     p.add_argument("dataset", help="manifest.csv (lfo synth) or a folder in the sample code's layout")
     p.add_argument("-o", "--output", required=True, help="checkpoint file to write")
-    p.add_argument("--backbone", choices=BACKBONES, default="resnet18")
+    p.add_argument("--backbone", choices=BACKBONES, default="resnet18", help="ResNet depth (default resnet18)")
     p.add_argument("--size", type=integer(32, 512), default=128, help="input size in pixels (default 128)")
     p.add_argument("--epochs", type=integer(1), default=30, help="at most this many epochs (default 30)")
     p.add_argument(
         "--patience", type=integer(1), default=3, help="stop after this many epochs without a better valid accuracy"
     )
-    p.add_argument("--batch", type=integer(1), default=32)
-    p.add_argument("--lr", type=positive, default=1e-3)
+    p.add_argument("--batch", type=integer(1), default=32, help="images per batch (default 32)")
+    p.add_argument("--lr", type=positive, default=1e-3, help="Adam learning rate (default 0.001)")
     p.add_argument("--seed", type=seed, default=0)
     p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")
     p.add_argument("--weights", metavar="FILE", help="local backbone weights to start from (e.g. ImageNet)")

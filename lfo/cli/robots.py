@@ -21,7 +21,7 @@ def register(commands) -> None:
     q.add_argument("--json", action="store_true")
     q.set_defaults(run=run_show)
 
-    from robots.ik import BACKENDS
+    from robots import IK_BACKENDS
 
     p = commands.add_parser(
         "ik",
@@ -30,9 +30,14 @@ def register(commands) -> None:
         "w, x, y, z, in the robot base frame.",
     )
     p.add_argument("--robot", required=True)
-    p.add_argument("--target", required=True, metavar='"x y z qw qx qy qz"')
+    p.add_argument(
+        "--target",
+        required=True,
+        metavar='"x y z qw qx qy qz"',
+        help="pose of the frame in the robot base frame: position (m), quaternion (w, x, y, z)",
+    )
     p.add_argument("--frame", help="frame to place (default: the robot's tool frame)")
-    p.add_argument("--backend", choices=BACKENDS, default="pinocchio")
+    p.add_argument("--backend", choices=IK_BACKENDS, default="pinocchio", help="IK solver (default pinocchio)")
     p.add_argument("--seed-q", metavar='"q1 q2 ..."', help="seed configuration, all model.nq values (default: home)")
     p.add_argument("--hand", metavar="J=V,...", help="hand joints held during the solve")
     p.add_argument("--budget", type=positive, default=0.05, help="time budget in seconds (default 0.05)")

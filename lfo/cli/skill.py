@@ -41,8 +41,8 @@ def register(commands) -> None:
     p.set_defaults(run=run_teach)
 
     p = commands.add_parser("export", help="export a skill record to ITES, tasqsym or MoveIt")
-    p.add_argument("record")
-    p.add_argument("--format", required=True, choices=FORMATS)
+    p.add_argument("record", help="skill record (YAML or JSON) written by lfo teach")
+    p.add_argument("--format", required=True, choices=FORMATS, help="target format")
     p.add_argument("-o", "--output", help="file to write (default: standard output)")
     p.set_defaults(run=run_export)
 
@@ -57,9 +57,9 @@ def register(commands) -> None:
     p.set_defaults(run=run_check_map)
 
     p = commands.add_parser("render", help="picture of a record's robot at pre-grasp, grasp and release")
-    p.add_argument("record")
+    p.add_argument("record", help="skill record (YAML or JSON) written by lfo teach")
     p.add_argument("-o", "--output", required=True, help="PNG file")
-    p.add_argument("--size", type=integer(64, 2048), default=320)
+    p.add_argument("--size", type=integer(64, 2048), default=320, help="height of each panel in pixels (default 320)")
     p.set_defaults(run=run_render)
 
 

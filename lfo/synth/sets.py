@@ -12,8 +12,6 @@ import zlib
 from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 
-import numpy as np
-
 from lfo.errors import InputError, NotFoundError, ValidationError
 from lfo.yamlio import load_package_yaml
 
@@ -172,7 +170,10 @@ def pairs(spec: SetSpec, db, catalog) -> list[tuple[str, str]]:
     return out
 
 
-def _rng(seed: int, *names: str | int) -> np.random.Generator:
+def _rng(seed: int, *names: str | int):
+    """A numpy Generator for (seed, names); numpy is imported here so ``lfo --help`` stays fast."""
+    import numpy as np
+
     key = zlib.crc32("/".join(map(str, names)).encode())
     return np.random.default_rng([seed, key])
 
@@ -227,6 +228,8 @@ def plan(
     spec: SetSpec, per_pair: int, seed: int, splits: dict[str, float], db, catalog, hand_map, taxonomy
 ) -> list[ImageItem]:
     """Every image of a run, in a fixed order."""
+    import numpy as np
+
     items = []
     for obj, grasp_id in pairs(spec, db, catalog):
         grasp = hand_map[grasp_id]

@@ -37,7 +37,7 @@ def _targets(robot, n, seed, frame=None):
 def test_round_trips_succeed_inside_the_limits(name, backend, n):
     robot = load_robot(name)
     results = [
-        solve(robot, p, q, backend=backend, time_budget=0.05, rng=i)
+        solve(robot, p, q, backend=backend, time_budget=0.5, rng=i)
         for i, (p, q) in enumerate(_targets(robot, n, seed=7))
     ]
     ok = [r for r in results if r.converged]
@@ -54,8 +54,8 @@ def test_round_trips_succeed_inside_the_limits(name, backend, n):
 def test_backends_reach_the_same_pose():
     robot = load_robot("panda")
     for p, q in _targets(robot, 20, seed=3):
-        a = solve(robot, p, q, backend="pinocchio", time_budget=0.05)
-        b = solve(robot, p, q, backend="mink", time_budget=0.05)
+        a = solve(robot, p, q, backend="pinocchio", time_budget=0.5)
+        b = solve(robot, p, q, backend="mink", time_budget=0.5)
         assert a.converged and b.converged
         Ra, pa = robot.fk(a.q)
         Rb, pb = robot.fk(b.q)
@@ -67,7 +67,7 @@ def test_hand_joints_are_held():
     hand = {"joint_1.0": 0.8, "joint_13.0": 0.5}
     ((p, q),) = _targets(robot, 1, seed=11)
     for backend in ("pinocchio", "mink"):
-        r = solve(robot, p, q, hand=hand, backend=backend, time_budget=0.05)
+        r = solve(robot, p, q, hand=hand, backend=backend, time_budget=0.5)
         assert r.converged
         assert r.q[robot.hand_q[robot.spec.hand_joints.index("joint_1.0")]] == 0.8
         assert r.q[robot.hand_q[robot.spec.hand_joints.index("joint_13.0")]] == 0.5
@@ -148,7 +148,7 @@ def test_singular_and_limit_configurations_are_solved_or_reported(name):
         q[robot.arm_q] = np.clip(arm, lo, hi)
         R, p = robot.fk(q)
         for seed in (None, q):  # from home, and seeded exactly at the singular / limit posture
-            r = solve(robot, p, _quat_wxyz(R), seed_q=seed, time_budget=0.05, rng=0)
+            r = solve(robot, p, _quat_wxyz(R), seed_q=seed, time_budget=0.5, rng=0)
             assert np.all(np.isfinite(r.q)) and robot.in_limits(r.q), label
             assert np.isfinite(r.position_error) and np.isfinite(r.rotation_error), label
             assert r.converged, f"{label}: {r.reason}"

@@ -126,7 +126,10 @@ def validate_distribution(
     if abs(total - 1.0) > SUM_TOLERANCE:
         if not renormalize:
             raise ValidationError(
-                source, entry, field_name, f"sums to {total:.9g}, not 1 (rescale explicitly: --renormalize, or renormalize=True)"
+                source,
+                entry,
+                field_name,
+                f"sums to {total:.9g}, not 1 (rescale explicitly: --renormalize, or renormalize=True)",
             )
         values = {g: v / total for g, v in values.items()}
     return {g: values[g] for g in taxonomy.ids if values.get(g, 0.0) > 0.0}

@@ -21,16 +21,8 @@ def write_atomic(path: str | os.PathLike, data: str | bytes, *, backup: bool = T
     Returns the path written.
     """
     path = Path(path)
-    folder = path.parent if str(path.parent) else Path(".")
-    if path.is_dir():
-        raise InputError(f"{path}: is a directory, expected a file to write")
-    if not folder.is_dir():
-        raise InputError(f"{path}: folder {folder} does not exist")
     mode = "wb" if isinstance(data, bytes) else "w"
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    except PermissionError:
-        raise InputError(f"{path}: no permission to write in {folder}") from None
+    fd, tmp = _temporary_beside(path)
     try:
         with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as f:
             f.write(data)
@@ -55,18 +47,23 @@ def check_writable(path: str | os.PathLike) -> Path:
     For commands that compute for minutes before they write (training, batches).
     """
     path = Path(path)
+    fd, probe = _temporary_beside(path)
+    os.close(fd)
+    os.unlink(probe)
+    return path
+
+
+def _temporary_beside(path: Path) -> tuple[int, str]:
+    """(descriptor, name) of a new temporary file in ``path``'s folder; one-line errors otherwise."""
     folder = path.parent if str(path.parent) else Path(".")
     if path.is_dir():
         raise InputError(f"{path}: is a directory, expected a file to write")
     if not folder.is_dir():
         raise InputError(f"{path}: folder {folder} does not exist")
     try:
-        fd, probe = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+        return tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
     except PermissionError:
         raise InputError(f"{path}: no permission to write in {folder}") from None
-    os.close(fd)
-    os.unlink(probe)
-    return path
 
 
 def remove_unfinished(folder: Path) -> int:

@@ -172,10 +172,12 @@ csv_text = st.one_of(
 @fuzz
 @given(csv_text)
 def test_affordance_csv_reader_never_crashes(tmp_path, source):
-    path = tmp_path / "fuzz.csv"
-    path.write_text(source, encoding="utf-8", errors="surrogatepass") if _encodable(source) else None
-    if not path.exists():
+    try:
+        data = source.encode("utf-8")
+    except UnicodeEncodeError:  # lone surrogates: no file holds such text
         return
+    path = tmp_path / "fuzz.csv"
+    path.write_bytes(data)
     try:
         columns = read_csv(path, TAX)
     except LfoError as err:
@@ -185,14 +187,6 @@ def test_affordance_csv_reader_never_crashes(tmp_path, source):
     event("read")
     for _column, values in columns:
         assert all(isinstance(v, float) for v in values.values())
-
-
-def _encodable(s: str) -> bool:
-    try:
-        s.encode("utf-8")
-        return True
-    except UnicodeEncodeError:
-        return False
 
 
 @fuzz

@@ -132,6 +132,11 @@ def files(tmp_path_factory):
     catalog = _shipped_yaml("grasp_map", "objects.yaml")
     catalog["objects"]["mug"]["size"] = [0.08, -0.08, 0.1]
     f["BADCATALOG.yaml"] = _write_yaml(tmp / "badcatalog.yaml", catalog)
+    f["BATCH.csv"] = tmp / "batch.csv"
+    f["BATCH.csv"].write_text(f"image,instruction\n{image},Pick up the mug\n")
+    f["TAUGHT"] = tmp / "taught"
+    f["TAUGHT"].mkdir()
+    (f["TAUGHT"] / "batch.json").write_text(json.dumps({"batch": str(f["BATCH.csv"]), "robot": "panda"}))
     synthset = tmp / "synthset"  # a labelled data set in the manifest layout
     (synthset / "train").mkdir(parents=True)
     shutil.copy(image, synthset / "train" / "a.png")

@@ -197,6 +197,29 @@ def _teach_item(job):
         }
 
 
+def _check_batch_config(args) -> None:
+    """Records in OUTDIR are reused on a rerun only if they were taught with the same arguments."""
+    import json
+
+    from lfo.atomic import write_atomic
+    from lfo.errors import InputError
+
+    config = {"batch": os.path.abspath(args.batch), "robot": args.robot, "model": args.model, "kind": args.kind}
+    config["db"] = args.db or os.environ.get("LFO_AFFORDANCE_DB")
+    path = os.path.join(args.output, "batch.json")
+    if os.path.exists(path):
+        try:
+            previous = json.loads(open(path, encoding="utf-8").read())
+        except (OSError, ValueError):
+            raise InputError(f"{path}: unreadable; remove it or use another -o folder") from None
+        changed = [k for k in config if previous.get(k) != config[k]]
+        if changed:
+            raise InputError(
+                f"{args.output}: was taught with other arguments ({', '.join(changed)} differ); use another -o folder"
+            )
+    write_atomic(path, json.dumps(config, indent=2) + "\n", backup=False)
+
+
 def _teach_batch(args) -> int:
     import json
     from concurrent.futures import ProcessPoolExecutor
@@ -210,8 +233,11 @@ def _teach_batch(args) -> int:
 
     if not args.output:
         raise InputError("--batch needs -o OUTDIR")
-    os.makedirs(args.output, exist_ok=True)
+    if os.path.exists(args.output) and not os.path.isdir(args.output):
+        raise InputError(f"-o {args.output}: exists and is not a folder")
     items = _batch_items(args.batch, args.robot, args.limit)
+    os.makedirs(args.output, exist_ok=True)
+    _check_batch_config(args)
     summary_path = os.path.join(args.output, "summary.json")
     results, todo = {}, []
     for item in items:

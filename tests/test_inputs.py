@@ -226,11 +226,13 @@ def _namespace() -> dict:
     import lfo.skill.export
     import lfo.skill.record
     import lfo.skill.scene
+    import lfo.skill.teach
     import lfo.synth.run
     import lfo.taxonomy
     import lfo.userfiles
     import robots.ik
     import robots.model
+    import robots.render
     from lfo.affordance import AffordanceDB, AffordanceEntry
 
     def enter(manager):
@@ -252,7 +254,9 @@ def _namespace() -> dict:
         lfo.recognition.recognizer: ("Recognizer",),
         lfo.skill.export: ("export",),
         lfo.skill.record: ("load_record",),
-        lfo.skill.scene: ("load_scene",),
+        lfo.skill.scene: ("load_scene", "default_scene"),
+        lfo.skill.teach: ("Teacher",),
+        robots.render: ("render_record",),
         lfo.synth.run: ("render_set",),
         lfo.userfiles: ("save_file",),
         robots.ik: ("solve",),

@@ -76,8 +76,9 @@ def import_csv(
     """Add every CSV column to ``db`` as a varied affordance; returns the new database and a report.
 
     A column name that already names an entry (key, label or synonym) updates that entry
-    only with ``replace_existing``; otherwise the key is that of the shipped database for
-    the same name, or a snake_case form of the column name. Columns whose sum is off 1 by
+    only with ``replace_existing``; otherwise a snake_case column name is the key as
+    written, else the key is that of the shipped database for the same name, or a
+    snake_case form of the column name. Columns whose sum is off 1 by
     more than 1e-6 are rejected unless ``renormalize``.
     """
     shipped = AffordanceDB.shipped()
@@ -102,15 +103,18 @@ def import_csv(
 
 
 def _target_key(db: AffordanceDB, shipped: AffordanceDB, column: str) -> tuple[str, AffordanceEntry | None]:
-    for known in (db, shipped):
+    def names(known: AffordanceDB) -> str | None:
         m = known.match(column)
-        if m.method in ("exact", "normalised", "synonym") and not m.ignored_words:
-            if known is db:
-                return m.key, db.entries[m.key]
-            if m.key not in db.entries:
-                return m.key, None
-    if KEY_PATTERN.match(column):  # already a key (how export names entries without a label)
+        return m.key if m.method in ("exact", "normalised", "synonym") and not m.ignored_words else None
+
+    key = names(db)
+    if key is not None:
+        return key, db.entries[key]
+    if KEY_PATTERN.match(column):  # a key as written (how export names entries without a label)
         return column, None
+    key = names(shipped)
+    if key is not None and key not in db.entries:
+        return key, None
     return make_key(column), None
 
 

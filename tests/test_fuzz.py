@@ -311,10 +311,11 @@ def test_found_records_that_passed_the_schema_but_crashed_an_exporter(record, pa
 
 
 def test_found_csv_columns_that_imported_as_other_keys(tmp_path):
-    db = AffordanceDB({k: AffordanceEntry(k, {"tripod": 1.0}) for k in ("a_0", "a0", "b_0")})
+    keys = ("a_0", "a0", "b_0", "pan")  # "Pan" would import as the shipped cooking_skillet's synonym
+    db = AffordanceDB({k: AffordanceEntry(k, {"tripod": 1.0}) for k in keys})
     path = tmp_path / "x.csv"
     path.write_text(export_csv(db, "varied"), encoding="utf-8")
-    assert import_csv(AffordanceDB({}), path)[0].keys() == ["a_0", "a0", "b_0"]
+    assert import_csv(AffordanceDB({}), path)[0].keys() == list(keys)
 
 
 def test_found_empty_label_did_not_survive_a_save():

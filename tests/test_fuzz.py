@@ -190,11 +190,7 @@ def test_affordance_csv_reader_never_crashes(tmp_path, source):
 
 
 @fuzz
-@given(
-    st.dictionaries(
-        st.from_regex(r"[a-z][a-z0-9]{0,7}(_[a-z0-9]{1,5}){0,2}", fullmatch=True), distributions, min_size=1, max_size=5
-    )
-)
+@given(st.dictionaries(keys, distributions, min_size=1, max_size=5))
 def test_csv_export_and_import_round_trip_any_valid_database(tmp_path, entries):
     try:
         db = AffordanceDB({k: AffordanceEntry(k, v) for k, v in entries.items()})

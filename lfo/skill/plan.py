@@ -214,6 +214,24 @@ def plan_skill(
     rejected: list[dict] = []
     destination = scene.destination_or_default()
     tried = 0
+
+    def outcome(chosen, steps) -> Plan:  # feasible when a candidate was chosen
+        return Plan(
+            robot.name,
+            grasp_type,
+            task,
+            feasible=chosen is not None,
+            candidate=chosen,
+            rejected=rejected,
+            steps=steps,
+            hand_open=hand_open,
+            hand_closed=hand_closed,
+            flags=flags,
+            candidates_tried=tried,
+            approximated=grasp.approximated,
+            hand_efforts=efforts,
+        )
+
     for candidate in candidates:
         if candidate.rejected:
             rejected.append({"rank": candidate.rank, "candidate": candidate.label, "reason": candidate.rejected})
@@ -256,35 +274,7 @@ def plan_skill(
             if failure:
                 break
         if failure is None:
-            return Plan(
-                robot.name,
-                grasp_type,
-                task,
-                True,
-                candidate,
-                rejected,
-                steps,
-                hand_open,
-                hand_closed,
-                flags,
-                tried,
-                grasp.approximated,
-                efforts,
-            )
+            return outcome(candidate, steps)
         rejected.append({"rank": candidate.rank, "candidate": candidate.label, "reason": failure})
     flags.append("no feasible grasp candidate")
-    return Plan(
-        robot.name,
-        grasp_type,
-        task,
-        False,
-        None,
-        rejected,
-        [],
-        hand_open,
-        hand_closed,
-        flags,
-        tried,
-        grasp.approximated,
-        efforts,
-    )
+    return outcome(None, [])

@@ -66,6 +66,28 @@ def _temporary_beside(path: Path) -> tuple[int, str]:
         raise InputError(f"{path}: no permission to write in {folder}") from None
 
 
+def check_same_arguments(folder, name: str, arguments: dict, compared, *, flag: str, verb: str) -> None:
+    """Refuse to resume in ``folder`` when its arguments file ``name`` records other ``compared`` values.
+
+    A resumed run reuses what is on disk, so it must be the run that wrote it; ``flag`` is the
+    option that names the folder (``--out``) and ``verb`` what the run did (``rendered``).
+    """
+    import json
+
+    path = Path(folder) / name
+    if not path.exists():
+        return
+    try:
+        previous = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        raise InputError(f"{path}: unreadable; remove it or use another {flag} folder") from None
+    changed = [k for k in compared if previous.get(k) != arguments[k]]
+    if changed:
+        raise InputError(
+            f"{folder}: was {verb} with other arguments ({', '.join(changed)} differ); use another {flag} folder"
+        )
+
+
 def remove_unfinished(folder: Path) -> int:
     """Delete the temporary files a killed run left behind (:func:`write_atomic`'s ``.*.tmp``)."""
     stale = list(Path(folder).rglob(".*.tmp"))

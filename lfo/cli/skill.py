@@ -201,23 +201,12 @@ def _check_batch_config(args) -> None:
     """Records in OUTDIR are reused on a rerun only if they were taught with the same arguments."""
     import json
 
-    from lfo.atomic import write_atomic
-    from lfo.errors import InputError
+    from lfo.atomic import check_same_arguments, write_atomic
 
     config = {"batch": os.path.abspath(args.batch), "robot": args.robot, "model": args.model, "kind": args.kind}
     config["db"] = args.db or os.environ.get("LFO_AFFORDANCE_DB")
-    path = os.path.join(args.output, "batch.json")
-    if os.path.exists(path):
-        try:
-            previous = json.loads(open(path, encoding="utf-8").read())
-        except (OSError, ValueError):
-            raise InputError(f"{path}: unreadable; remove it or use another -o folder") from None
-        changed = [k for k in config if previous.get(k) != config[k]]
-        if changed:
-            raise InputError(
-                f"{args.output}: was taught with other arguments ({', '.join(changed)} differ); use another -o folder"
-            )
-    write_atomic(path, json.dumps(config, indent=2) + "\n", backup=False)
+    check_same_arguments(args.output, "batch.json", config, config, flag="-o", verb="taught")
+    write_atomic(os.path.join(args.output, "batch.json"), json.dumps(config, indent=2) + "\n", backup=False)
 
 
 def _teach_batch(args) -> int:

@@ -22,7 +22,7 @@ from multiprocessing import get_context
 from pathlib import Path
 
 from lfo import __version__
-from lfo.atomic import remove_unfinished, write_atomic
+from lfo.atomic import check_same_arguments, remove_unfinished, write_atomic
 from lfo.errors import InputError
 
 CHUNK = 16
@@ -117,7 +117,9 @@ def render_set(
         "pairs": sorted({f"{i.object}/{i.grasp}" for i in items}),
         "lfo": __version__,
     }
-    _check_config(out, config)
+    check_same_arguments(
+        out, CONFIG, config, ("set", "per_pair", "size", "seed", "splits", "pairs"), flag="--out", verb="rendered"
+    )
     select_backend()
     for folder in {(out / i.relpath).parent for i in items}:
         folder.mkdir(parents=True, exist_ok=True)
@@ -145,21 +147,6 @@ def render_set(
     bar.close()
     write_manifest(out / MANIFEST, items)
     return RunReport(len(items), len(todo), len(items) - len(todo), time.perf_counter() - start, out, unfinished)
-
-
-def _check_config(out: Path, config: dict) -> None:
-    path = out / CONFIG
-    if not path.exists():
-        return
-    try:
-        previous = json.loads(path.read_text())
-    except (OSError, ValueError):
-        raise InputError(f"{path}: unreadable; remove it or use another --out folder") from None
-    changed = [k for k in ("set", "per_pair", "size", "seed", "splits", "pairs") if previous.get(k) != config[k]]
-    if changed:
-        raise InputError(
-            f"{out}: was rendered with other arguments ({', '.join(changed)} differ); use another --out folder"
-        )
 
 
 def _progress(total: int, label: str, enabled: bool):

@@ -37,7 +37,7 @@ from lfo.atomic import file_lock, write_atomic
 from lfo.errors import InputError, NotFoundError, ValidationError
 from lfo.matching import Match, NameMatcher
 from lfo.taxonomy import GraspType, Taxonomy, default_taxonomy, parse_grasp_types
-from lfo.yamlio import dump_yaml, load_package_yaml, load_yaml_file, parse_yaml
+from lfo.yamlio import dump_yaml, load_package_yaml, parse_yaml, read_user_text
 
 KINDS = ("varied", "uniform")
 SUM_TOLERANCE = 1e-6
@@ -205,11 +205,11 @@ class AffordanceDB:
     @classmethod
     def load(cls, path: str | Path, taxonomy: Taxonomy | None = None) -> AffordanceDB:
         """Load and validate a database file; errors name the file, entry and field."""
-        stamp = _stamp(path)
-        data = load_yaml_file(path)
+        text = read_user_text(path)
+        data = parse_yaml(text, str(path))
         if data is None:
             raise ValidationError(str(path), None, None, "file is empty")
-        return replace(cls.from_dict(data, str(path), taxonomy), stamp=stamp)
+        return replace(cls.from_dict(data, str(path), taxonomy), stamp=_digest(text.encode("utf-8")))
 
     @classmethod
     def shipped(cls) -> AffordanceDB:
@@ -289,9 +289,14 @@ class AffordanceDB:
             return write_atomic(path, text)
 
 
+def _digest(data: bytes) -> str:
+    return hashlib.blake2b(data, digest_size=16).hexdigest()
+
+
 def _stamp(path: str | Path) -> str | None:
+    """Digest of the file's bytes now (None when it cannot be read)."""
     try:
-        return hashlib.blake2b(Path(path).read_bytes(), digest_size=16).hexdigest()
+        return _digest(Path(path).read_bytes())
     except OSError:
         return None
 

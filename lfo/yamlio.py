@@ -1,7 +1,8 @@
-"""Reading the YAML data files lfo ships and users edit."""
+"""Reading the YAML (and JSON) data files lfo ships and users edit."""
 
 from __future__ import annotations
 
+import json
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -15,20 +16,38 @@ _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
+def read_user_text(path: str | Path, kind: str = "YAML", what: str | None = None) -> str:
+    """The UTF-8 text of a user file, exactly as on disk (no newline translation).
+
+    Missing, unreadable and non-UTF-8 files raise a one-line error naming the file, prefixed
+    by ``what`` ("CNN output") where given; ``kind`` names the expected format.
+    """
+    path = Path(path)
+    name = f"{what} {path}" if what else str(path)
+    if not path.exists():
+        raise NotFoundError(f"{name}: file does not exist")
+    if path.is_dir():
+        raise InputError(f"{name}: is a directory, expected a {kind} file")
+    try:
+        return path.read_bytes().decode("utf-8")
+    except PermissionError:
+        raise InputError(f"{name}: no permission to read") from None
+    except UnicodeDecodeError as err:
+        raise InputError(f"{name}: not UTF-8 text (byte {err.start})") from None
+
+
 def load_yaml_file(path: str | Path) -> Any:
     """Parse a user YAML file; missing, unreadable or malformed files raise a one-line error."""
-    path = Path(path)
-    if not path.exists():
-        raise NotFoundError(f"{path}: file does not exist")
-    if path.is_dir():
-        raise InputError(f"{path}: is a directory, expected a YAML file")
+    return parse_yaml(read_user_text(path), str(path))
+
+
+def read_json_file(path: str | Path, what: str) -> Any:
+    """Parse a user JSON file; problems become one-line errors naming ``what`` and the file."""
+    text = read_user_text(path, "JSON", what)
     try:
-        text = path.read_text(encoding="utf-8")
-    except PermissionError:
-        raise InputError(f"{path}: no permission to read") from None
-    except UnicodeDecodeError as err:
-        raise InputError(f"{path}: not UTF-8 text (byte {err.start})") from None
-    return parse_yaml(text, str(path))
+        return json.loads(text)
+    except json.JSONDecodeError as err:
+        raise InputError(f"{what} {path}: not valid JSON (line {err.lineno}, column {err.colno}: {err.msg})") from None
 
 
 def parse_yaml(text: str, source: str) -> Any:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from lfo.cli.output import emit_json, heading, read_json_file, table
+from lfo.cli.output import emit_json, heading, table
+from lfo.yamlio import read_json_file
 
 
 def register(commands) -> None:

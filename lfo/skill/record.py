@@ -24,7 +24,7 @@ from lfo import __version__
 from lfo.atomic import write_atomic
 from lfo.errors import InputError, ValidationError
 from lfo.synth.geometry import quat_from_matrix
-from lfo.yamlio import dump_yaml, load_package_yaml, load_yaml_file
+from lfo.yamlio import dump_yaml, load_package_yaml, load_yaml_file, read_json_file
 
 FORMAT = "lfo-skill-record"
 VERSION = 1
@@ -207,8 +207,6 @@ def load_record(path: str | Path) -> dict:
     """Load and validate a record (YAML or JSON)."""
     path = Path(path)
     if path.suffix.lower() == ".json":
-        from lfo.cli.output import read_json_file
-
         data = read_json_file(str(path), "skill record")
     else:
         data = load_yaml_file(path)

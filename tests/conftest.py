@@ -30,8 +30,13 @@ def _isolated_env(monkeypatch, tmp_path):
     monkeypatch.chdir(tmp_path)
 
 
+def user_env() -> dict:
+    """The environment for an ``lfo`` subprocess: this one without the user's LFO_* settings."""
+    return {k: v for k, v in os.environ.items() if not k.startswith("LFO_")}
+
+
 def run_lfo(*args: str, env: dict | None = None, input: str | None = None) -> subprocess.CompletedProcess:
     """Run the installed ``lfo`` console script, as a user would."""
-    full_env = {k: v for k, v in os.environ.items() if not k.startswith("LFO_")}
+    full_env = user_env()
     full_env.update(env or {})
     return subprocess.run([str(LFO), *args], capture_output=True, text=True, env=full_env, input=input, timeout=120)

@@ -1,5 +1,4 @@
 import math
-import os
 
 import numpy as np
 import pytest
@@ -162,11 +161,11 @@ def test_concurrent_cli_edits_are_all_kept(tmp_path):
     """Eight processes add an object each to the same file at once: none is lost, the file stays valid."""
     import subprocess
 
-    from conftest import LFO
+    from conftest import LFO, user_env
 
     path = tmp_path / "db.yaml"
     AffordanceDB.shipped().save(path)
-    env = {k: v for k, v in os.environ.items() if not k.startswith("LFO_")}
+    env = user_env()
     procs = [
         subprocess.Popen(
             [str(LFO), "affordance", "add", f"thing {i}", "--uniform", "power_sphere,tripod", "--db", str(path)],

@@ -16,13 +16,17 @@ from PIL import Image
 
 from lfo.skill.record import load_record
 
-from conftest import LFO
+from conftest import LFO, user_env
 
 
 def _start(*args):
-    env = {k: v for k, v in os.environ.items() if not k.startswith("LFO_")}
     return subprocess.Popen(
-        [str(LFO), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, start_new_session=True
+        [str(LFO), *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=user_env(),
+        start_new_session=True,
     )
 
 

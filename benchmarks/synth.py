@@ -35,7 +35,7 @@ def main() -> None:
     parser.add_argument("--per-pair", type=int, default=20, help="images per pair in the render_set runs")
     args = parser.parse_args()
 
-    from lfo.synth.gl import select_backend
+    from lfo_base.gl import select_backend
 
     backend = select_backend()
     from lfo.synth.render import GraspRenderer

@@ -28,7 +28,7 @@ def main() -> None:
     parser.add_argument("--robot", default="panda")
     args = parser.parse_args()
 
-    from lfo.synth.gl import torch_before_gl
+    from lfo.recognition.network import torch_before_gl
 
     torch_before_gl()
     from lfo.affordance import AffordanceDB

@@ -8,8 +8,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from lfo.errors import NotFoundError, ValidationError
-from lfo.yamlio import load_package_yaml, load_yaml_file
+from lfo_base.errors import NotFoundError, ValidationError
+from lfo_base.yamlio import load_package_yaml, load_yaml_file
 
 SHAPES = ("box", "cylinder", "sphere", "ellipsoid", "capsule", "disk", "bowl", "thin_box")
 FEATURES = ("handle", "stem", "neck", "blade", "rim")

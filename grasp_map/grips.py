@@ -5,8 +5,8 @@ from __future__ import annotations
 from functools import lru_cache
 
 from grasp_map.catalog import Grip, ObjectSpec
-from lfo.errors import NotFoundError, ValidationError
-from lfo.yamlio import load_package_yaml
+from lfo_base.errors import NotFoundError, ValidationError
+from lfo_base.yamlio import load_package_yaml
 
 
 @lru_cache(maxsize=1)

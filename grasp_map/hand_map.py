@@ -44,8 +44,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from lfo.errors import NotFoundError, ValidationError
-from lfo.yamlio import load_package_yaml, load_yaml_file
+from lfo_base.errors import NotFoundError, ValidationError
+from lfo_base.yamlio import load_package_yaml, load_yaml_file
 
 FINGERS = ("thumb", "index", "middle", "ring", "little")
 CONTACTS = ("palm", "pads")
@@ -130,7 +130,7 @@ class HandMap:
 
 
 def parse_hand_map(data: Any, source: str, taxonomy=None) -> HandMap:
-    from lfo.taxonomy import default_taxonomy
+    from grasp_map.taxonomy import default_taxonomy
 
     taxonomy = taxonomy or default_taxonomy()
     if not isinstance(data, dict):

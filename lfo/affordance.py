@@ -33,11 +33,11 @@ from typing import Any
 
 import numpy as np
 
-from lfo.atomic import file_lock, write_atomic
-from lfo.errors import InputError, NotFoundError, ValidationError
+from grasp_map.taxonomy import GraspType, Taxonomy, default_taxonomy, parse_grasp_types
 from lfo.matching import Match, NameMatcher
-from lfo.taxonomy import GraspType, Taxonomy, default_taxonomy, parse_grasp_types
-from lfo.yamlio import dump_yaml, load_package_yaml, parse_yaml, read_user_text
+from lfo_base.atomic import file_lock, write_atomic
+from lfo_base.errors import InputError, NotFoundError, ValidationError
+from lfo_base.yamlio import dump_yaml, load_package_yaml, parse_yaml, read_user_text
 
 KINDS = ("varied", "uniform")
 SUM_TOLERANCE = 1e-6

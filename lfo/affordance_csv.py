@@ -14,10 +14,10 @@ import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from grasp_map.taxonomy import Taxonomy
 from lfo.affordance import KEY_PATTERN, AffordanceDB, AffordanceEntry, validate_distribution
-from lfo.errors import InputError, NotFoundError, ValidationError
 from lfo.matching import make_key
-from lfo.taxonomy import Taxonomy
+from lfo_base.errors import InputError, NotFoundError, ValidationError
 
 
 @dataclass(frozen=True)

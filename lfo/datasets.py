@@ -20,9 +20,9 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from lfo.errors import InputError, NotFoundError, ValidationError
+from grasp_map.taxonomy import Taxonomy, squash
 from lfo.matching import make_key
-from lfo.taxonomy import Taxonomy, squash
+from lfo_base.errors import InputError, NotFoundError, ValidationError
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".webp")
 SPLIT_NAMES = ("train", "valid", "val", "validation", "test")

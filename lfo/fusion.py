@@ -1,7 +1,7 @@
 """Fusing the image CNN with text-driven affordance, and the paper's five methods.
 
 ``p(g|i,o) ∝ p(g|i) · p(g|o) / p(g)``, normalised over the grasp types g. All arrays
-are over the same ordered grasp types (a :class:`lfo.taxonomy.Taxonomy`): shape (G,) for
+are over the same ordered grasp types (a :class:`grasp_map.taxonomy.Taxonomy`): shape (G,) for
 one image or (N, G) for a batch. Inputs need not be normalised (only ratios matter).
 """
 
@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lfo.errors import InputError
+from lfo_base.errors import InputError
 
 METHODS = ("cnn", "uniform", "varied", "cnn+uniform", "cnn+varied")
 METHOD_TITLES = {

@@ -22,7 +22,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from lfo.errors import InputError
+from lfo_base.errors import InputError
 
 DETERMINERS = frozenset("the a an this that these those some any my your our his her its their".split())
 FUZZY_THRESHOLD = 80.0

@@ -18,9 +18,9 @@ from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 from typing import Any
 
-from lfo.errors import InputError
 from lfo.matching import DETERMINERS, Match, normalize_words
-from lfo.yamlio import load_package_yaml
+from lfo_base.errors import InputError
+from lfo_base.yamlio import load_package_yaml
 
 TASKS_EXTRA = ("unknown",)
 _LEADING_FILLERS = [

@@ -11,9 +11,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from lfo.atomic import file_lock, write_atomic
-from lfo.errors import InputError, ValidationError
-from lfo.yamlio import dump_yaml, load_yaml_file, parse_yaml
+from lfo_base.atomic import file_lock, write_atomic
+from lfo_base.errors import InputError, ValidationError
+from lfo_base.yamlio import dump_yaml, load_yaml_file, parse_yaml
 
 _FORMATS = {
     "lfo-affordance": "affordance",

@@ -21,8 +21,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lfo.errors import InputError
 from lfo.synth.geometry import matrix_from_quat
+from lfo_base.errors import InputError
+from lfo_base.mj import import_mujoco
 from robots import IK_BACKENDS
 
 BACKENDS = IK_BACKENDS
@@ -348,7 +349,7 @@ class MinkIK:
 
     def __post_init__(self):
         import mink
-        import mujoco
+        mujoco = import_mujoco()
 
         model, self.addresses, prefix = self.robot.mujoco()
         self.mj = model

@@ -23,8 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from lfo.errors import InputError, NotFoundError, ValidationError
-from lfo.yamlio import load_yaml_file, parse_yaml
+from lfo_base.errors import InputError, NotFoundError, ValidationError
+from lfo_base.mj import import_mujoco
+from lfo_base.yamlio import load_yaml_file, parse_yaml
 
 FORMAT = "lfo-robot"
 
@@ -319,7 +320,7 @@ def _kinematic_urdf(urdf: Path, geometry: bool = False) -> str:
 
 
 def _spec_from_urdf(urdf: Path, geometry: bool = False):
-    import mujoco
+    mujoco = import_mujoco()
 
     text = _kinematic_urdf(urdf, geometry)
     # MjSpec.from_string needs a file-free URDF: no mesh references remain after the stripping.
@@ -331,7 +332,7 @@ def _spec_from_urdf(urdf: Path, geometry: bool = False):
 
 def robot_spec(spec: RobotSpec, geometry: bool = False):
     """(MjSpec, hand prefix) of the robot, hand attached; ``geometry`` keeps collision shapes to draw."""
-    import mujoco
+    mujoco = import_mujoco()
 
     urdf, _, _ = _urdf_of(spec.model)
     arm = _spec_from_urdf(urdf, geometry)
@@ -354,7 +355,7 @@ def robot_spec(spec: RobotSpec, geometry: bool = False):
 
 def joint_addresses(model, spec: RobotSpec, prefix: str) -> dict[str, int]:
     """{Pinocchio joint name: qpos address} for a MuJoCo model of the robot."""
-    import mujoco
+    mujoco = import_mujoco()
 
     addresses = {}
     for j in range(model.njnt):

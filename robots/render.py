@@ -9,16 +9,17 @@ from __future__ import annotations
 import numpy as np
 
 from lfo.synth.geometry import part_placement, quat_from_matrix
+from lfo_base.mj import import_mujoco
 
 TABLE_SIZE = (0.5, 0.6, 0.02)  # half sizes (m)
 
 
 class RobotRenderer:
     def __init__(self, robot, obj, object_rotation, object_position, table_height: float, size: int = 320):
-        from lfo.synth.gl import select_backend
+        from lfo_base.gl import select_backend
 
         select_backend()
-        import mujoco
+        mujoco = import_mujoco()
 
         from robots.model import joint_addresses, robot_spec
 
@@ -94,7 +95,7 @@ def render_record(record: dict, out, size: int = 320):
     """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled; ``size`` in pixels."""
     import io
 
-    from lfo.errors import InputError
+    from lfo_base.errors import InputError
 
     if not 64 <= size <= 2048:
         raise InputError(f"--size must be between 64 and 2048 pixels, got {size}")
@@ -102,10 +103,10 @@ def render_record(record: dict, out, size: int = 320):
     from PIL import Image, ImageDraw
 
     from grasp_map.catalog import default_catalog
-    from lfo.atomic import write_atomic
-    from lfo.errors import InputError
     from lfo.skill.scene import pose_from_numbers
     from lfo.skill.teach import generic_object
+    from lfo_base.atomic import write_atomic
+    from lfo_base.errors import InputError
     from robots.model import load_robot
 
     robot = load_robot(record["robot"]["name"])

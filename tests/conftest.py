@@ -6,8 +6,8 @@ from pathlib import Path
 import pytest
 from hypothesis import settings
 
-from lfo.errors import LfoError
-from lfo.synth.gl import select_backend
+from lfo_base.errors import LfoError
+from lfo_base.gl import select_backend
 
 LFO = Path(sys.executable).with_name("lfo")
 

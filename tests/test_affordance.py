@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from grasp_map.catalog import default_catalog
+from grasp_map.taxonomy import default_taxonomy
 from lfo.affordance import AffordanceDB, AffordanceEntry, heterogeneity, validate_distribution
-from lfo.errors import InputError, ValidationError
-from lfo.taxonomy import default_taxonomy
+from lfo_base.errors import InputError, ValidationError
 
 # The reference table (sample code, 100 labelled images per object) for a few entries.
 REFERENCE = {

@@ -5,7 +5,7 @@ import pytest
 
 from lfo.affordance import AffordanceDB
 from lfo.affordance_csv import export_csv, import_csv, read_csv
-from lfo.errors import InputError, NotFoundError, ValidationError
+from lfo_base.errors import InputError, NotFoundError, ValidationError
 
 # A CSV in the sample code's exact layout: 12 grasp rows in ASCII label order, CamelCase
 # columns (the sample code calls the cooking skillet "Skillet" and the chip can "ChipsCan").

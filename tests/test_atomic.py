@@ -2,8 +2,8 @@ import os
 
 import pytest
 
-from lfo.atomic import write_atomic
-from lfo.errors import InputError
+from lfo_base.atomic import write_atomic
+from lfo_base.errors import InputError
 
 
 def test_writes_and_keeps_a_backup(tmp_path):

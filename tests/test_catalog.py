@@ -1,7 +1,7 @@
 import pytest
 
 from grasp_map.catalog import default_catalog, load_catalog
-from lfo.errors import NotFoundError, ValidationError
+from lfo_base.errors import NotFoundError, ValidationError
 
 
 def test_shipped_catalog_sizes_in_metres():

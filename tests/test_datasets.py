@@ -1,9 +1,9 @@
 import pytest
 
+from grasp_map.taxonomy import default_taxonomy
 from lfo.affordance import from_counts
 from lfo.datasets import scan_dataset
-from lfo.errors import InputError, NotFoundError, ValidationError
-from lfo.taxonomy import default_taxonomy
+from lfo_base.errors import InputError, NotFoundError, ValidationError
 
 TAX = default_taxonomy()
 

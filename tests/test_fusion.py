@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from lfo.errors import InputError
 from lfo.fusion import METHODS, decide, fuse
+from lfo_base.errors import InputError
 
 G = 13
 probs = arrays(np.float64, G, elements=st.floats(0.0, 1.0, allow_subnormal=True))

@@ -19,15 +19,15 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
+from grasp_map.taxonomy import default_taxonomy
 from lfo.affordance import AffordanceDB, AffordanceEntry
 from lfo.affordance_csv import export_csv, import_csv, read_csv
-from lfo.errors import LfoError
 from lfo.matching import make_key
 from lfo.parsing import default_vocabulary, parse_instruction
 from lfo.skill.export import FORMATS, export
 from lfo.skill.record import load_record, validate
-from lfo.taxonomy import default_taxonomy
-from lfo.yamlio import parse_yaml
+from lfo_base.errors import LfoError
+from lfo_base.yamlio import parse_yaml
 
 EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "150"))
 fuzz = settings(

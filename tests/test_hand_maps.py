@@ -3,8 +3,8 @@
 import pytest
 
 from grasp_map.hand_map import load_hand_map, shipped_hand_map
-from lfo.errors import ValidationError
-from lfo.taxonomy import default_taxonomy
+from grasp_map.taxonomy import default_taxonomy
+from lfo_base.errors import ValidationError
 from robots.model import load_robot
 
 HANDS = {"panda_gripper": "panda", "allegro_right": "ur5_allegro"}

@@ -6,7 +6,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from lfo.errors import InputError, NotFoundError
+from lfo_base.errors import InputError, NotFoundError
 from robots.ik import check_target, solve
 from robots.model import load_robot
 

@@ -21,7 +21,7 @@ import pytest
 import yaml
 from PIL import Image
 
-from lfo.errors import LfoError
+from lfo_base.errors import LfoError
 
 DOC = Path(__file__).resolve().parent.parent / "docs" / "inputs.md"
 COLUMNS = ("id", "input", "accepted", "bad value tested", "error (excerpt)", "exit")
@@ -216,8 +216,8 @@ def _namespace() -> dict:
     """The names the table's ``py:`` rows call."""
     import grasp_map.catalog
     import grasp_map.hand_map
+    import grasp_map.taxonomy
     import lfo.affordance
-    import lfo.atomic
     import lfo.fusion
     import lfo.matching
     import lfo.parsing
@@ -228,8 +228,8 @@ def _namespace() -> dict:
     import lfo.skill.scene
     import lfo.skill.teach
     import lfo.synth.run
-    import lfo.taxonomy
     import lfo.userfiles
+    import lfo_base.atomic
     import robots.ik
     import robots.model
     import robots.render
@@ -246,7 +246,7 @@ def _namespace() -> dict:
 
     modules = {
         lfo.affordance: ("AffordanceDB", "heterogeneity", "validate_distribution"),
-        lfo.atomic: ("check_writable", "file_lock", "write_atomic"),
+        lfo_base.atomic: ("check_writable", "file_lock", "write_atomic"),
         lfo.fusion: ("fuse",),
         lfo.matching: ("make_key",),
         lfo.parsing: ("parse_instruction",),
@@ -265,7 +265,7 @@ def _namespace() -> dict:
         grasp_map.catalog: ("load_catalog",),
     }
     names = {name: getattr(module, name) for module, listed in modules.items() for name in listed}
-    return {**names, "enter": enter, "stale_save": stale_save, "np": np, "TAX": lfo.taxonomy.default_taxonomy()}
+    return {**names, "enter": enter, "stale_save": stale_save, "np": np, "TAX": grasp_map.taxonomy.default_taxonomy()}
 
 
 def _run_py(expression: str, tmp: Path, f: dict) -> tuple[int, str]:

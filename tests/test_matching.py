@@ -1,8 +1,8 @@
 import pytest
 
 from lfo.affordance import AffordanceDB
-from lfo.errors import InputError
 from lfo.matching import NameMatcher, make_key, normalize_words, singular
+from lfo_base.errors import InputError
 
 
 @pytest.fixture(scope="module")

@@ -1,8 +1,8 @@
 import pytest
 
 from lfo.affordance import AffordanceDB
-from lfo.errors import InputError
 from lfo.parsing import default_vocabulary, parse_instruction
+from lfo_base.errors import InputError
 
 
 @pytest.fixture(scope="module")

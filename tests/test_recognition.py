@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from grasp_map.taxonomy import default_taxonomy
 from lfo.affordance import AffordanceDB
 from lfo.datasets import LabelledImage
-from lfo.errors import InputError, NotFoundError
 from lfo.recognition.images import load_image
 from lfo.recognition.recognize import fuse_one
 from lfo.recognition.recognizer import Recognizer
 from lfo.recognition.train import ImageSet, TrainConfig, augment, load_set, train
-from lfo.taxonomy import default_taxonomy
+from lfo_base.errors import InputError, NotFoundError
 
 from conftest import run_lfo
 

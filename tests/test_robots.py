@@ -5,7 +5,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from lfo.errors import NotFoundError, ValidationError
+from lfo_base.errors import NotFoundError, ValidationError
 from robots.model import load_robot, parse_spec, robot_names
 
 from conftest import run_lfo

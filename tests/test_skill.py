@@ -11,12 +11,12 @@ from PIL import Image
 from grasp_map.catalog import default_catalog
 from grasp_map.hand_map import shipped_hand_map
 from lfo.affordance import AffordanceDB
-from lfo.errors import InputError, ValidationError
 from lfo.skill.export import export
 from lfo.skill.plan import plan_skill
 from lfo.skill.record import load_record, save_record
 from lfo.skill.scene import default_scene, load_scene, scene_from_pose
 from lfo.skill.teach import Teacher
+from lfo_base.errors import InputError, ValidationError
 from robots.model import load_robot
 
 from conftest import run_lfo

@@ -9,9 +9,9 @@ from PIL import Image
 
 from grasp_map.catalog import default_catalog
 from lfo.affordance import AffordanceDB
-from lfo.errors import InputError
 from lfo.synth.run import build_plan, render_set
 from lfo.synth.sets import looks, pairs, parse_splits, set_spec
+from lfo_base.errors import InputError
 
 from conftest import run_lfo
 

@@ -1,7 +1,7 @@
 import pytest
 
-from lfo.errors import NotFoundError, ValidationError
-from lfo.taxonomy import default_taxonomy, load_taxonomy_file
+from grasp_map.taxonomy import default_taxonomy, load_taxonomy_file
+from lfo_base.errors import NotFoundError, ValidationError
 
 SAMPLE_CODE_ORDER = [
     "AdductedThumb",

@@ -3,9 +3,9 @@ from importlib import resources
 
 import pytest
 
-from lfo.errors import InputError
 from lfo.userfiles import check_file, detect_kind, save_file
-from lfo.yamlio import load_yaml_file
+from lfo_base.errors import InputError
+from lfo_base.yamlio import load_yaml_file
 
 SHIPPED = {
     "affordance": ("lfo", "affordance.yaml"),

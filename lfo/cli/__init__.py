@@ -61,7 +61,7 @@ def _fill_shared_help(parser: argparse.ArgumentParser) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from lfo.errors import EXIT_INPUT, LfoError
+    from lfo_base.errors import EXIT_INPUT, LfoError
 
     parser = build_parser()
     args = parser.parse_args(argv)

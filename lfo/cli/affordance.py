@@ -95,7 +95,7 @@ def _edit_options(p) -> None:
 
 
 def _writable_db_path(args, *, may_be_new: bool = False) -> str:
-    from lfo.errors import InputError, NotFoundError
+    from lfo_base.errors import InputError, NotFoundError
 
     path = args.db or os.environ.get("LFO_AFFORDANCE_DB")
     if not path:
@@ -120,7 +120,7 @@ def _editing(args, *, may_be_new: bool = False):
 
 def _existing_key(db, name: str) -> str:
     """Key of the entry ``name`` refers to; edits never act on a fuzzy guess."""
-    from lfo.errors import NotFoundError
+    from lfo_base.errors import NotFoundError
 
     m = db.match(name)
     if m.method in ("exact", "normalised", "synonym") and not m.ignored_words:
@@ -131,7 +131,7 @@ def _existing_key(db, name: str) -> str:
 
 def parse_values(items: list[str], what: str) -> dict[str, float]:
     """``["power_sphere=0.6", "tripod=0.4"]`` or ``["power_sphere=0.6,tripod=0.4"]`` -> mapping."""
-    from lfo.errors import InputError
+    from lfo_base.errors import InputError
 
     values: dict[str, float] = {}
     for item in (part for arg in items for part in arg.split(",") if part.strip()):
@@ -149,7 +149,7 @@ def parse_values(items: list[str], what: str) -> dict[str, float]:
 
 def run_show(args) -> int:
     from lfo.affordance import resolve_db
-    from lfo.errors import NotFoundError
+    from lfo_base.errors import NotFoundError
 
     db = resolve_db(args.db)
     match, dist = db.lookup(args.name, args.kind)
@@ -209,7 +209,7 @@ def run_list(args) -> int:
 
 def run_init(args) -> int:
     from lfo.affordance import AffordanceDB
-    from lfo.errors import InputError
+    from lfo_base.errors import InputError
 
     if os.path.exists(args.file) and not args.force:
         raise InputError(f"{args.file}: already exists (use --force to overwrite; the old file is kept as .bak)")
@@ -220,8 +220,8 @@ def run_init(args) -> int:
 
 def run_add(args) -> int:
     from lfo.affordance import AffordanceEntry, validate_distribution
-    from lfo.errors import InputError
     from lfo.matching import make_key
+    from lfo_base.errors import InputError
 
     with _editing(args) as (path, db):
         key = make_key(args.name)
@@ -285,7 +285,7 @@ def run_remove(args) -> int:
 def run_synonym(args) -> int:
     from dataclasses import replace
 
-    from lfo.errors import InputError, NotFoundError
+    from lfo_base.errors import InputError, NotFoundError
 
     with _editing(args) as (path, db):
         key = _existing_key(db, args.name)
@@ -329,7 +329,7 @@ def run_import(args) -> int:
 def run_export(args) -> int:
     from lfo.affordance import resolve_db
     from lfo.affordance_csv import export_csv
-    from lfo.atomic import write_atomic
+    from lfo_base.atomic import write_atomic
 
     text = export_csv(resolve_db(args.db), args.kind, all_grasp_types=args.all_grasp_types)
     if args.output == "-":
@@ -343,10 +343,10 @@ def run_export(args) -> int:
 def run_build(args) -> int:
     import json
 
+    from grasp_map.taxonomy import default_taxonomy
     from lfo.affordance import from_counts
-    from lfo.atomic import write_atomic
     from lfo.datasets import scan_dataset
-    from lfo.taxonomy import default_taxonomy
+    from lfo_base.atomic import write_atomic
 
     tax = default_taxonomy()
     found = scan_dataset(args.dataset, tax, split=args.split)

@@ -52,8 +52,8 @@ def register(commands) -> None:
 
 
 def run_experiment(args) -> int:
-    from lfo.errors import InputError, NotFoundError
     from lfo.experiments import paper
+    from lfo_base.errors import InputError, NotFoundError
 
     try:
         sizes = tuple(int(s) for s in args.sizes.split(",") if s.strip())

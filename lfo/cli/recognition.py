@@ -48,9 +48,9 @@ def register(commands) -> None:
 
 
 def run_train(args) -> int:
-    from lfo.atomic import check_writable
-    from lfo.errors import NotFoundError
     from lfo.recognition.train import TrainConfig, train_on_dataset
+    from lfo_base.atomic import check_writable
+    from lfo_base.errors import NotFoundError
 
     if args.weights and not os.path.isfile(args.weights):
         raise NotFoundError(f"--weights {args.weights}: file does not exist")
@@ -135,9 +135,9 @@ def _recognize_folder(recognizer, folder, db, object_name, args) -> int:
     from tqdm import tqdm
 
     from lfo.datasets import IMAGE_SUFFIXES
-    from lfo.errors import InputError, LfoError
     from lfo.recognition.images import load_image
     from lfo.recognition.recognize import fuse_one
+    from lfo_base.errors import InputError, LfoError
 
     files = sorted(p for p in folder.rglob("*") if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
     if not files:

@@ -48,7 +48,7 @@ def register(commands) -> None:
 def _numbers(text: str, what: str, count: int | None = None) -> list[float]:
     import math
 
-    from lfo.errors import InputError
+    from lfo_base.errors import InputError
 
     try:
         values = [float(v) for v in text.replace(",", " ").split()]

@@ -75,7 +75,7 @@ def _scene(args):
 
 def run_teach(args) -> int:
     from lfo.affordance import resolve_db
-    from lfo.errors import InputError
+    from lfo_base.errors import InputError
 
     if args.batch:
         return _teach_batch(args)
@@ -88,13 +88,13 @@ def run_teach(args) -> int:
     from lfo.skill.teach import Teacher, summary_lines
 
     if args.image is not None and not os.path.isfile(args.image):
-        from lfo.errors import NotFoundError
+        from lfo_base.errors import NotFoundError
 
         if os.path.exists(args.image):
             raise InputError(f"image {args.image}: is a directory (use --batch for many images)")
         raise NotFoundError(f"image {args.image}: file does not exist")
     if args.output:
-        from lfo.atomic import check_writable
+        from lfo_base.atomic import check_writable
 
         check_writable(args.output)
     teacher = Teacher(resolve_db(args.db), args.model)
@@ -116,7 +116,7 @@ def _batch_items(source: str, robot: str, limit: int | None) -> list[dict]:
     import csv
     from pathlib import Path
 
-    from lfo.errors import InputError, NotFoundError
+    from lfo_base.errors import InputError, NotFoundError
 
     path = Path(source)
     if not path.exists():
@@ -167,9 +167,9 @@ def _init_batch(db_path, model):
 
 
 def _teach_item(job):
-    from lfo.errors import LfoError
     from lfo.skill.record import save_record
     from lfo.skill.scene import default_scene, scene_from_pose
+    from lfo_base.errors import LfoError
 
     item, out, kind = job
     target = os.path.join(out, item["name"] + ".yaml")
@@ -201,7 +201,7 @@ def _check_batch_config(args) -> None:
     """Records in OUTDIR are reused on a rerun only if they were taught with the same arguments."""
     import json
 
-    from lfo.atomic import check_same_arguments, write_atomic
+    from lfo_base.atomic import check_same_arguments, write_atomic
 
     config = {"batch": os.path.abspath(args.batch), "robot": args.robot, "model": args.model, "kind": args.kind}
     config["db"] = args.db or os.environ.get("LFO_AFFORDANCE_DB")
@@ -216,9 +216,9 @@ def _teach_batch(args) -> int:
 
     from tqdm import tqdm
 
-    from lfo.atomic import remove_unfinished, write_atomic
-    from lfo.errors import InputError, LfoError
     from lfo.skill.record import load_record
+    from lfo_base.atomic import remove_unfinished, write_atomic
+    from lfo_base.errors import InputError, LfoError
 
     if not args.output:
         raise InputError("--batch needs -o OUTDIR")
@@ -294,9 +294,9 @@ def _teach_batch(args) -> int:
 
 
 def run_export(args) -> int:
-    from lfo.atomic import write_atomic
     from lfo.skill.export import export
     from lfo.skill.record import load_record
+    from lfo_base.atomic import write_atomic
 
     text = export(load_record(args.record), args.format)
     if args.output:
@@ -322,9 +322,9 @@ def run_check_map(args) -> int:
     from grasp_map.catalog import default_catalog
     from grasp_map.hand_map import shipped_hand_map
     from lfo.affordance import resolve_db
-    from lfo.errors import NotFoundError
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
+    from lfo_base.errors import NotFoundError
     from robots.model import load_robot
 
     robot = load_robot(args.robot)
@@ -359,7 +359,7 @@ def run_check_map(args) -> int:
             plans.append(plan)
     feasible = sum(r["feasible"] for r in rows)
     if args.output:
-        from lfo.atomic import write_atomic
+        from lfo_base.atomic import write_atomic
 
         os.makedirs(args.output, exist_ok=True)
         write_atomic(
@@ -399,8 +399,8 @@ def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) 
     from PIL import Image, ImageDraw
 
     from grasp_map.catalog import default_catalog
-    from lfo.atomic import write_atomic
     from lfo.skill.scene import default_scene
+    from lfo_base.atomic import write_atomic
     from robots.render import RobotRenderer
 
     catalog = default_catalog()

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from lfo.cli.output import emit_json, heading, table
-from lfo.yamlio import read_json_file
+from lfo_base.yamlio import read_json_file
 
 
 def register(commands) -> None:
@@ -147,7 +147,7 @@ def run_fuse(args) -> int:
 
 
 def run_taxonomy(args) -> int:
-    from lfo.taxonomy import default_taxonomy
+    from grasp_map.taxonomy import default_taxonomy
 
     tax = default_taxonomy()
     if args.json:

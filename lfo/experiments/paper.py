@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from lfo.atomic import write_atomic
 from lfo.experiments.scoring import Pool, paired_table, sample_test_sets, score
 from lfo.fusion import METHODS
+from lfo_base.atomic import write_atomic
 
 TITLES = {
     "cnn": "CNN only",
@@ -82,7 +82,7 @@ def quick(config: ExperimentConfig) -> ExperimentConfig:
 
 # -- data, model, predictions ------------------------------------------------------------
 def ensure_set(set_name: str, per_pair: int, config: ExperimentConfig) -> Path:
-    from lfo.synth.gl import torch_before_gl
+    from lfo.recognition.network import torch_before_gl
     from lfo.synth.run import render_set
 
     torch_before_gl()  # experiments render and train in one process
@@ -135,9 +135,9 @@ def ensure_model(set_name: str, per_pair: int, config: ExperimentConfig, per_typ
 
 def predict_pool(recognizer, manifest: Path, config: ExperimentConfig) -> Pool:
     """p(g|i) of every image of a rendered test set, computed once and cached next to it."""
+    from grasp_map.taxonomy import default_taxonomy
     from lfo.datasets import scan_dataset
     from lfo.recognition.train import load_set
-    from lfo.taxonomy import default_taxonomy
 
     tax = default_taxonomy()
     items = scan_dataset(manifest, tax).items
@@ -176,7 +176,7 @@ def reference_affordance(pool: Pool) -> np.ndarray:
 def _paper_eval(train_set: str, test_set: str, config: ExperimentConfig) -> tuple[dict, object, Pool]:
     recognizer = ensure_model(train_set, config.per_pair_train, config)
     pool = predict_pool(recognizer, ensure_set(test_set, config.per_pair_test, config), config)
-    from lfo.taxonomy import default_taxonomy
+    from grasp_map.taxonomy import default_taxonomy
 
     prior = recognizer.prior_in(default_taxonomy())
     sets = sample_test_sets(
@@ -273,7 +273,7 @@ def heterogeneity_experiment(config: ExperimentConfig) -> dict:
 
 
 def dataset_size(config: ExperimentConfig) -> dict:
-    from lfo.taxonomy import default_taxonomy
+    from grasp_map.taxonomy import default_taxonomy
 
     start = time.perf_counter()
     _begin(config)

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfo.affordance import heterogeneity
-from lfo.errors import InputError
 from lfo.fusion import METHODS, decide
+from lfo_base.errors import InputError
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lfo.errors import InputError, NotFoundError
+from lfo_base.errors import InputError, NotFoundError
 
 
 def load_image(path: str | Path, size: int) -> np.ndarray:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from lfo.errors import InputError, NotFoundError
+from lfo_base.errors import InputError, NotFoundError
 
 BACKBONES = ("resnet18", "resnet50", "resnet101")
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
@@ -42,3 +42,18 @@ def build_network(backbone: str, n_classes: int, *, weights: str | Path | None =
         for name, param in net.named_parameters():
             param.requires_grad = name.startswith("fc.")
     return net
+
+
+def torch_before_gl() -> None:
+    """Import torch now, in a process that will both render and run the CNN.
+
+    Importing torch's triton dependency after an EGL context has existed in the process
+    crashes with a segmentation fault; importing it first is safe. torch imports triton
+    lazily (the first optimiser step does), so triton is imported here explicitly.
+    """
+    import torch  # noqa: F401
+
+    try:
+        import triton  # noqa: F401
+    except ImportError:  # CPU-only torch wheels may come without triton
+        pass

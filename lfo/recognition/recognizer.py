@@ -22,8 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from lfo.atomic import write_atomic
-from lfo.errors import InputError, NotFoundError
+from lfo_base.atomic import write_atomic
+from lfo_base.errors import InputError, NotFoundError
 
 FORMAT = "lfo-recognizer"
 VERSION = 1

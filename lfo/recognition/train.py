@@ -14,9 +14,9 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from lfo.errors import InputError
 from lfo.recognition.network import IMAGENET_MEAN, IMAGENET_STD, build_network
 from lfo.recognition.recognizer import Recognizer
+from lfo_base.errors import InputError
 
 
 @dataclass(frozen=True)
@@ -51,8 +51,8 @@ def load_set(items, classes: tuple[str, ...], size: int, progress: bool = True, 
     """Decode labelled images; unreadable files are skipped and listed, never fatal."""
     from tqdm import tqdm
 
-    from lfo.errors import LfoError
     from lfo.recognition.images import load_image
+    from lfo_base.errors import LfoError
 
     index = {g: i for i, g in enumerate(classes)}
     images, labels, skipped = [], [], []
@@ -237,9 +237,9 @@ def train_on_dataset(
     """Train on a labelled dataset (manifest or folders): its train/valid split (or a seeded
     hold-out), at most ``per_type`` training images per grasp type. Returns the recognizer
     and the files that could not be read."""
+    from grasp_map.taxonomy import default_taxonomy
     from lfo.datasets import scan_dataset
     from lfo.recognition.data import classes_of, per_type_subset, prior_of, train_valid
-    from lfo.taxonomy import default_taxonomy
 
     tax = default_taxonomy()
     train_items, valid_items = train_valid(scan_dataset(dataset, tax).items, seed=config.seed)

@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import json
 
-from lfo.errors import InputError
-from lfo.yamlio import dump_yaml
+from lfo_base.errors import InputError
+from lfo_base.yamlio import dump_yaml
 
 FORMATS = ("ites", "tasqsym", "moveit")
 _ITES_TASK = {

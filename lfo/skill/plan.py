@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
-from lfo.errors import InputError
 from lfo.synth.geometry import quat_from_matrix
+from lfo_base.errors import InputError
 
 LIFT = 0.10  # m, along the detach direction
 RETREAT = 0.10  # m, along the depart direction

@@ -21,10 +21,10 @@ from typing import Any
 import numpy as np
 
 from lfo import __version__
-from lfo.atomic import write_atomic
-from lfo.errors import InputError, ValidationError
 from lfo.synth.geometry import quat_from_matrix
-from lfo.yamlio import dump_yaml, load_package_yaml, load_yaml_file, read_json_file
+from lfo_base.atomic import write_atomic
+from lfo_base.errors import InputError, ValidationError
+from lfo_base.yamlio import dump_yaml, load_package_yaml, load_yaml_file, read_json_file
 
 FORMAT = "lfo-skill-record"
 VERSION = 1

@@ -21,9 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from lfo.errors import InputError, ValidationError
 from lfo.synth.geometry import matrix_from_quat
-from lfo.yamlio import load_yaml_file
+from lfo_base.errors import InputError, ValidationError
+from lfo_base.yamlio import load_yaml_file
 
 DEFAULT_POSITION = (0.5, 0.05, 0.0)
 DEFAULT_DESTINATION_OFFSET = (0.0, -0.2, 0.0)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lfo.atomic import write_atomic
+from lfo_base.atomic import write_atomic
 
 LABEL_HEIGHT = 14
 
@@ -19,9 +19,9 @@ def render_preview(
 
     from PIL import Image, ImageDraw
 
-    from lfo.synth.gl import select_backend
     from lfo.synth.render import GraspRenderer
     from lfo.synth.run import build_plan
+    from lfo_base.gl import select_backend
 
     spec, _, items = build_plan(set_name, index + 1, seed, None, db)
     rows: dict[str, list] = {}
@@ -49,6 +49,6 @@ def render_preview(
 
 
 def _taxonomy_order() -> list[str]:
-    from lfo.taxonomy import default_taxonomy
+    from grasp_map.taxonomy import default_taxonomy
 
     return list(default_taxonomy().ids)

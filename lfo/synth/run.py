@@ -22,8 +22,8 @@ from multiprocessing import get_context
 from pathlib import Path
 
 from lfo import __version__
-from lfo.atomic import check_same_arguments, remove_unfinished, write_atomic
-from lfo.errors import InputError
+from lfo_base.atomic import check_same_arguments, remove_unfinished, write_atomic
+from lfo_base.errors import InputError
 
 CHUNK = 16
 MANIFEST = "manifest.csv"
@@ -98,7 +98,7 @@ def render_set(
     db=None,
 ) -> RunReport:
     """Render every image of ``set_name`` (``per_pair`` per object and grasp type) into ``out``."""
-    from lfo.synth.gl import select_backend
+    from lfo_base.gl import select_backend
 
     if not 16 <= size <= MAX_SIZE:
         raise InputError(f"--size must be between 16 and {MAX_SIZE} pixels, got {size}")

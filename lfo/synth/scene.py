@@ -17,9 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from lfo.synth.geometry import part_placement, quat_from_matrix, z_to
-from lfo.synth.gl import select_backend
 from lfo.synth.textures import NAMES as TEXTURES
 from lfo.synth.textures import texture
+from lfo_base.gl import select_backend
+from lfo_base.mj import import_mujoco
 
 OBJECT_SLOTS = 10
 SKIN_GROUP = 4
@@ -96,7 +97,7 @@ class HandScene:
 
     def __init__(self, size: int):
         select_backend()
-        import mujoco
+        mujoco = import_mujoco()
         import myo_sim
 
         self._mj = mujoco

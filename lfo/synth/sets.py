@@ -12,8 +12,8 @@ import zlib
 from dataclasses import asdict, dataclass, field
 from functools import lru_cache
 
-from lfo.errors import InputError, NotFoundError, ValidationError
-from lfo.yamlio import load_package_yaml
+from lfo_base.errors import InputError, NotFoundError, ValidationError
+from lfo_base.yamlio import load_package_yaml
 
 SET_NAMES = ("ycb", "ycb-mimic", "mimed-train", "mimed-test")
 BACKDROP_TEXTURES = ("plain", "plain", "noise", "grain")

@@ -11,7 +11,7 @@ import os
 import subprocess
 import sys
 
-from lfo.errors import LfoError
+from lfo_base.errors import LfoError
 
 _PROBE = "import mujoco; c = mujoco.GLContext(16, 16); c.make_current(); c.free()"
 _chosen: str | None = None
@@ -70,17 +70,3 @@ def select_backend() -> str:
     )
     raise GLUnavailableError(f"no offscreen OpenGL for rendering ({'; '.join(reasons)}); {hint}")
 
-
-def torch_before_gl() -> None:
-    """Import torch now, in a process that will both render and run the CNN.
-
-    Importing torch's triton dependency after an EGL context has existed in the process
-    crashes with a segmentation fault; importing it first is safe. torch imports triton
-    lazily (the first optimiser step does), so triton is imported here explicitly.
-    """
-    import torch  # noqa: F401
-
-    try:
-        import triton  # noqa: F401
-    except ImportError:  # CPU-only torch wheels may come without triton
-        pass

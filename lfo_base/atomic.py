@@ -10,7 +10,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from lfo.errors import InputError
+from lfo_base.errors import InputError
 
 
 def write_atomic(path: str | os.PathLike, data: str | bytes, *, backup: bool = True) -> Path:

@@ -9,7 +9,7 @@ from typing import Any
 
 import yaml
 
-from lfo.errors import InputError, NotFoundError
+from lfo_base.errors import InputError, NotFoundError
 
 # libyaml's C loader and dumper when PyYAML has them (several times faster), else Python's.
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)

@@ -1,6 +1,6 @@
 """The grasp taxonomy: which grasp types exist and what each one is.
 
-The shipped data (``lfo/data/taxonomy.yaml``) holds the 13 Feix types of the paper.
+The shipped data (``grasp_map/data/taxonomy.yaml``) holds the 13 Feix types of the paper.
 Canonical ids are snake_case (``small_diameter``); every other spelling (the sample
 code's ``SmallDiameter`` or ``Prismatic_2-finger``, the Feix name ``Small Diameter``,
 declared aliases) resolves to the id through :meth:`Taxonomy.resolve`.
@@ -16,8 +16,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from lfo.errors import NotFoundError, ValidationError
-from lfo.yamlio import load_package_yaml, load_yaml_file
+from lfo_base.errors import NotFoundError, ValidationError
+from lfo_base.yamlio import load_package_yaml, load_yaml_file
 
 GRASP_CLASSES = ("power", "precision", "intermediate")
 OPPOSITIONS = ("palm", "pad", "side")
@@ -197,8 +197,8 @@ def load_taxonomy_file(path: str | Path, base: Taxonomy | None = None) -> Taxono
 
 @lru_cache(maxsize=1)
 def _shipped() -> Taxonomy:
-    data = load_package_yaml("lfo", "taxonomy.yaml")
-    return Taxonomy(tuple(parse_grasp_types(data["grasp_types"], "lfo/data/taxonomy.yaml")))
+    data = load_package_yaml("grasp_map", "taxonomy.yaml")
+    return Taxonomy(tuple(parse_grasp_types(data["grasp_types"], "grasp_map/data/taxonomy.yaml")))
 
 
 def default_taxonomy() -> Taxonomy:

@@ -16,7 +16,10 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/lfo demo
 
+# Lint (ruff), the layer contracts (import-linter, in pyproject.toml), then the test suite.
 test: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
 
 # The fuzz run: 10,000 generated cases per property of tests/test_fuzz.py, fresh random seeds.

@@ -8,7 +8,11 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+import pinocchio as pin
+
 from lfo_base.errors import NotFoundError, ValidationError
+from lfo_base.poses import make_pose, rotation_from_euler_xyz, rotation_z_to
 from lfo_base.yamlio import load_package_yaml, load_yaml_file
 
 SHAPES = ("box", "cylinder", "sphere", "ellipsoid", "capsule", "disk", "bowl", "thin_box")
@@ -34,6 +38,22 @@ class Part:
     euler: Vec3 = (0.0, 0.0, 0.0)
     fromto: tuple[float, ...] = ()
     alpha: float = 1.0
+
+    @property
+    def rotation(self) -> np.ndarray:
+        """(3, 3) orientation of the primitive in the object frame (a cylinder's or capsule's z along its axis)."""
+        if self.kind in ("cylinder", "capsule"):
+            return rotation_z_to(np.subtract(self.fromto[3:], self.fromto[:3]))
+        return rotation_from_euler_xyz(self.euler)
+
+    def placement(self) -> tuple[list[float], pin.SE3]:
+        """(MuJoCo geom size, pose of the primitive in the object frame)."""
+        if self.kind in ("cylinder", "capsule"):
+            a, b = np.array(self.fromto[:3]), np.array(self.fromto[3:])
+            return [self.radius, float(np.linalg.norm(b - a) / 2), 0.0], pin.SE3(self.rotation, (a + b) / 2)
+        if self.kind == "sphere":
+            return [self.radius, 0.0, 0.0], make_pose(translation=self.pos)
+        return list(self.half), pin.SE3(self.rotation, np.array(self.pos))
 
     def scaled(self, s: Vec3) -> Part:
         """This part with the object stretched by factors ``s`` along the object axes."""

@@ -44,6 +44,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from lfo_base.errors import NotFoundError, ValidationError
 from lfo_base.yamlio import load_package_yaml, load_yaml_file
 
@@ -107,6 +109,12 @@ class HandFrameSpec:
     across: tuple[float, float, float]
     pads: tuple[float, float, float]
     max_aperture: float
+
+    def axes(self):
+        """The frame's :class:`grasp_map.grip_pose.HandAxes`, in the link's coordinates."""
+        from grasp_map.grip_pose import HandAxes
+
+        return HandAxes(*(np.asarray(v, dtype=float) for v in (self.palm, self.pads, self.normal, self.fingers, self.across)))
 
 
 @dataclass(frozen=True)
@@ -278,12 +286,44 @@ def load_hand_map(path: str | Path) -> HandMap:
     return parse_hand_map(load_yaml_file(path), str(path))
 
 
+def shipped_hands() -> list[str]:
+    """Names of the grasp maps shipped in ``grasp_map/data/hands/``."""
+    from importlib import resources
+
+    folder = resources.files("grasp_map").joinpath("data", "hands")
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
 @lru_cache(maxsize=8)
 def shipped_hand_map(hand: str) -> HandMap:
     """A grasp map shipped in ``grasp_map/data/hands/<hand>.yaml``."""
-    from importlib import resources
+    if hand not in shipped_hands():
+        raise NotFoundError(
+            f"no shipped grasp map for hand {hand!r} (shipped: {', '.join(shipped_hands())}; or name a grasp-map file)"
+        )
+    name = f"hands/{hand}.yaml"
+    return parse_hand_map(load_package_yaml("grasp_map", name), f"grasp_map/data/{name}")
 
-    name = f"{hand}.yaml"
-    if not resources.files("grasp_map").joinpath("data", "hands", name).is_file():
-        raise NotFoundError(f"no shipped grasp map for hand {hand!r}")
-    return parse_hand_map(load_package_yaml("grasp_map", f"hands/{name}"), f"grasp_map/data/hands/{name}")
+
+def hand_map_for(robot) -> HandMap:
+    """The grasp map a robot file names in ``hand:`` (a shipped map or a file), checked against the robot:
+    its joints are hand joints of the robot and its hand frame is the robot's tool frame."""
+    hand = robot.spec.hand
+    if hand is None:
+        raise ValidationError(robot.spec.source, None, "hand", "is missing: name the hand's grasp map (a shipped map or a file)")
+    hand_map = load_hand_map(hand) if isinstance(hand, Path) else shipped_hand_map(hand)
+    stray = [j for j in hand_map.joints if j not in robot.spec.hand_joints]
+    if stray:
+        raise ValidationError(
+            hand_map.source, None, "joints", f"{stray[0]!r} is not a hand joint of robot {robot.name!r} ({robot.spec.source})"
+        )
+    if hand_map.frame is None:
+        raise ValidationError(hand_map.source, None, "frame", "is missing: a robot hand's map needs its hand frame")
+    if hand_map.frame.link != robot.spec.tool_frame:
+        raise ValidationError(
+            hand_map.source,
+            None,
+            "frame.link",
+            f"is {hand_map.frame.link!r}, but the tool frame of robot {robot.name!r} is {robot.spec.tool_frame!r}",
+        )
+    return hand_map

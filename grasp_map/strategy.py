@@ -21,10 +21,13 @@ import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+import pinocchio as pin
 
 from grasp_map.catalog import Grip, ObjectSpec
+from grasp_map.grip_pose import hand_grip_axes, object_in_hand
 from grasp_map.grips import grip_preferences
 from grasp_map.hand_map import GraspPosture, HandFrameSpec
+from lfo_base.poses import yaw
 
 STANDOFF = 0.15  # m, as the LfO tools use
 ROUND_SHAPES = ("cylinder", "sphere", "ellipsoid", "bowl", "disk")
@@ -32,15 +35,14 @@ ROUND_SHAPES = ("cylinder", "sphere", "ellipsoid", "bowl", "disk")
 
 @dataclass(frozen=True)
 class GraspCandidate:
-    """One way to grasp: the hand frame's pose at grasp and at pre-grasp (base frame)."""
+    """One way to grasp: the hand frame link's pose at grasp and at pre-grasp (base frame)."""
 
     rank: int
     grip: str
     yaw_deg: float  # turn of the grip about the object's upright axis
     flipped: bool  # hand turned half a turn about the approach
-    rotation: np.ndarray  # hand frame link orientation, 3x3
-    position: np.ndarray  # hand frame link origin at grasp (m)
-    pregrasp_position: np.ndarray  # the same, standoff back along the approach (m)
+    pose: pin.SE3  # hand frame link at grasp
+    pregrasp: pin.SE3  # the same, standoff back along the approach
     approach: np.ndarray  # unit vector: the way the hand moves onto the object
     span: float  # object size between the hand's opposing parts (m)
     score: float
@@ -51,61 +53,37 @@ class GraspCandidate:
         return f"{self.grip} yaw {self.yaw_deg:.0f} deg" + (" flipped" if self.flipped else "")
 
 
-def _yaw(angle: float) -> np.ndarray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-def hand_axes(frame: HandFrameSpec, grasp: GraspPosture) -> tuple[np.ndarray, np.ndarray]:
-    """(across, reach) unit axes in the hand link's coordinates for this grasp."""
-    tilt = math.radians(grasp.object_tilt)
-    across = math.cos(tilt) * np.asarray(frame.across) + math.sin(tilt) * np.asarray(frame.fingers)
-    reach = np.asarray(frame.fingers if grasp.object_approach == "fingers" else frame.normal, dtype=float)
-    reach = reach - reach.dot(across) * across
-    return across / np.linalg.norm(across), reach / np.linalg.norm(reach)
-
-
-def hand_pose_for(
-    grip: Grip, obj_rotation: np.ndarray, obj_position: np.ndarray, frame: HandFrameSpec, grasp: GraspPosture
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(rotation, position, approach) of the hand link that holds ``grip`` of the placed object."""
-    across, reach = hand_axes(frame, grasp)
-    hand = np.column_stack([across, reach, np.cross(across, reach)])
-    grip_axes = np.column_stack([grip.axis, grip.approach, np.cross(grip.axis, grip.approach)])
-    object_in_hand = hand @ grip_axes.T
-    rotation = obj_rotation @ object_in_hand.T
-    if grasp.contact == "palm":
-        point_obj = np.asarray(grip.center) - np.asarray(grip.approach) * grip.depth / 2
-        point_hand = np.asarray(frame.palm)
-    else:
-        point_obj, point_hand = np.asarray(grip.center), np.asarray(frame.pads)
-    position = obj_position + obj_rotation @ point_obj - rotation @ point_hand
-    return rotation, position, rotation @ reach
+def hand_pose_for(grip: Grip, obj_pose: pin.SE3, frame: HandFrameSpec, grasp: GraspPosture) -> tuple[pin.SE3, np.ndarray]:
+    """(pose of the hand link, approach direction) that holds ``grip`` of the object at ``obj_pose``."""
+    axes = frame.axes()
+    hand = obj_pose * object_in_hand(grip, grasp, axes).inverse()
+    return hand, hand.rotation @ hand_grip_axes(axes, grasp)[1]
 
 
 def grasp_candidates(
     obj: ObjectSpec,
     grasp: GraspPosture,
     frame: HandFrameSpec,
-    obj_rotation,
-    obj_position,
+    obj_pose: pin.SE3,
     *,
     base_position=(0.0, 0.0, 0.0),
     standoff: float = STANDOFF,
     table_height: float | None = None,
 ) -> list[GraspCandidate]:
-    """Every candidate in rank order; infeasible ones carry ``rejected`` with the reason."""
-    obj_rotation = np.asarray(obj_rotation, dtype=float)
-    obj_position = np.asarray(obj_position, dtype=float)
-    toward = obj_position[:2] - np.asarray(base_position, dtype=float)[:2]
+    """Every candidate in rank order; infeasible ones carry ``rejected`` with the reason.
+
+    ``obj_pose`` is the object frame in the robot base frame; all candidate poses are too.
+    """
+    toward = obj_pose.translation[:2] - np.asarray(base_position, dtype=float)[:2]
     toward = toward / (np.linalg.norm(toward) or 1.0)
     prefs = [k for k in grip_preferences().get(grasp.grasp_type, ()) if k in obj.grips]
     yaws = range(0, 360, 45) if obj.shape in ROUND_SHAPES else (0, 180)
+    axes = frame.axes()
     out = []
     for order, kind in enumerate(prefs):
         base_grip = obj.grips[kind]
-        for yaw in yaws:
-            turn = _yaw(math.radians(yaw))
+        for yaw_deg in yaws:
+            turn = yaw(math.radians(yaw_deg))
             for flipped in (False, True):
                 axis = turn @ np.asarray(base_grip.axis) * (-1 if flipped else 1)
                 grip = Grip(
@@ -116,10 +94,10 @@ def grasp_candidates(
                     base_grip.span,
                     base_grip.depth,
                 )
-                rotation, position, approach = hand_pose_for(grip, obj_rotation, obj_position, frame, grasp)
+                pose, approach = hand_pose_for(grip, obj_pose, frame, grasp)
                 horizontal = approach[:2] / (np.linalg.norm(approach[:2]) or 1.0)
                 # From the robot's side first, then from above; thumb side up for side grasps.
-                across_world = rotation @ hand_axes(frame, grasp)[0]
+                across_world = pose.rotation @ hand_grip_axes(axes, grasp)[0]
                 score = float(
                     horizontal @ toward * np.linalg.norm(approach[:2])
                     - 0.3 * approach[2]
@@ -131,12 +109,13 @@ def grasp_candidates(
                     reason = "approach from below the object's support"
                 elif grip.span > frame.max_aperture:
                     reason = f"object span {grip.span:.3f} m exceeds the hand's aperture {frame.max_aperture:.3f} m"
-                pregrasp = position - standoff * approach
-                if reason is None and table_height is not None and min(position[2], pregrasp[2]) < table_height:
+                pregrasp = pin.SE3(pose.rotation, pose.translation - standoff * approach)
+                lowest = min(pose.translation[2], pregrasp.translation[2])
+                if reason is None and table_height is not None and lowest < table_height:
                     reason = "the hand frame would go below the table"
                 out.append(
                     GraspCandidate(
-                        0, kind, float(yaw), flipped, rotation, position, pregrasp, approach, grip.span, score, reason
+                        0, kind, float(yaw_deg), flipped, pose, pregrasp, approach, grip.span, score, reason
                     )
                 )
     out.sort(key=lambda c: (c.rejected is not None, -c.score))

@@ -30,12 +30,15 @@ def _parsers() -> dict[str, Callable[[Any, str], Any]]:
     from lfo.skill.scene import parse_scene
     from robots.model import parse_spec
 
+    def robot(data: Any, source: str):  # a robot file's paths are relative to its folder
+        return parse_spec(data, source, Path(source).resolve().parent)
+
     return {
         "affordance": AffordanceDB.from_dict,
         "grasp-map": parse_hand_map,
         "catalog": parse_catalog,
         "scene": parse_scene,
-        "robot": parse_spec,
+        "robot": robot,
     }
 
 
@@ -73,11 +76,15 @@ def check_file(path: str | Path, kind: str | None = None) -> tuple[str, Any]:
 
 
 def _check_model(kind: str, path: str | Path) -> None:
-    """A robot file is only valid if its model builds (joints and frames exist)."""
+    """A robot file is only valid if its model builds (joints and frames exist) and its hand's
+    grasp map loads and fits it (hand joints, hand frame = tool frame)."""
     if kind == "robot":
+        from grasp_map.hand_map import hand_map_for
         from robots.model import load_robot
 
-        load_robot.__wrapped__(str(path))  # uncached: the file may have just changed
+        robot = load_robot(Path(path))  # built again whenever the file's content changed
+        if robot.spec.hand is not None:
+            hand_map_for(robot)
 
 
 def save_file(path: str | Path, data: Any, kind: str) -> Path:

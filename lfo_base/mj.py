@@ -9,6 +9,9 @@ Every module of lfo-grasp gets mujoco from :func:`import_mujoco`. Rendering code
 from __future__ import annotations
 
 import logging
+import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 _LOG = logging.getLogger("lfo.mujoco")
 _installed = False
@@ -27,3 +30,17 @@ def import_mujoco():
         mujoco.set_mju_user_warning(_to_logging)
         _installed = True
     return mujoco
+
+
+@contextmanager
+def mujoco_warnings_ignored() -> Iterator[None]:
+    """Drop MuJoCo's warnings (C and Python) inside the block: for ones known to be harmless,
+    such as myo-sim attaching its specs without a prefix."""
+    mujoco = import_mujoco()
+    mujoco.set_mju_user_warning(lambda text: None)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            yield
+    finally:
+        mujoco.set_mju_user_warning(_to_logging)

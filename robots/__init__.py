@@ -2,3 +2,4 @@
 
 # Here rather than in robots.ik, so the command line lists them without importing numpy.
 IK_BACKENDS = ("pinocchio", "mink")
+IK_RESTARTS = 40  # restarts after the first attempt: the seed table's nearest poses, then random ones

@@ -4,13 +4,16 @@ Two backends share one interface, :func:`solve`:
 
 - ``pinocchio`` (default): Levenberg-Marquardt on the pose error log6 (local frame),
   damping raised on a rejected step and lowered on an accepted one, joints that reach a
-  limit frozen for the rest of the step, short attempts and then random restarts until
-  the time budget is spent;
+  limit frozen for the rest of the step, a short first attempt from the seed, then
+  restarts from the precomputed configurations whose poses are nearest the target and
+  then from seeded random ones;
 - ``mink``: mink's differential IK (a QP solved by DAQP) on the MuJoCo model of the same
   URDF, with configuration and velocity limits, the hand joints frozen, and restarts.
 
-Targets are a position (m) and a unit quaternion **(w, x, y, z)** in the robot base frame.
-Only the arm joints move; the returned configuration is always inside the joint limits.
+Targets are poses (``pin.SE3``) of the frame in the robot base frame (m). Only the arm
+joints move; the returned configuration is always inside the joint limits. Iterations and
+restarts are capped, so a solve is deterministic; a wall-clock budget applies only where
+the caller gives one.
 """
 
 from __future__ import annotations
@@ -20,19 +23,20 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import pinocchio as pin
 
-from lfo.synth.geometry import matrix_from_quat
 from lfo_base.errors import InputError
 from lfo_base.mj import import_mujoco
-from robots import IK_BACKENDS
+from lfo_base.poses import quaternion_xyzw
+from robots import IK_BACKENDS, IK_RESTARTS
 
-BACKENDS = IK_BACKENDS
 TOLERANCE = 1e-5  # pose error norm (log6: m and rad mixed), the TRAC-IK criterion
 MAX_REACH = 100.0  # m: a target further from the base frame is a unit mistake, not a pose
 REASON_UNREACHABLE = "unreachable"
 REASON_LIMITS = "joint_limits"
 REASON_ITERATIONS = "iteration_cap"
 REASON_TIME = "time_budget"
+REASON_RESTARTS = "restarts_exhausted"
 
 
 @dataclass(frozen=True)
@@ -65,56 +69,50 @@ class IKResult:
         }
 
 
-def check_target(position, quaternion_wxyz, *, warn=None) -> tuple[np.ndarray, np.ndarray]:
-    """Validate a target: finite position (3,), quaternion (4,) (w, x, y, z) of unit norm.
-
-    A quaternion within 1e-3 of unit norm is normalised (``warn`` is called with a message);
-    one further off is rejected.
-    """
-    p = np.asarray(position, dtype=float)
-    q = np.asarray(quaternion_wxyz, dtype=float)
-    if p.shape != (3,) or q.shape != (4,):
-        raise InputError(f"target: expected x y z and qw qx qy qz, got {p.size} + {q.size} numbers")
-    if not math.isfinite(float(p.sum() + q.sum())):  # one check catches any NaN or inf
-        raise InputError("target: position and quaternion must be finite (no NaN or inf)")
+def check_target(target: pin.SE3) -> pin.SE3:
+    """Validate a target pose: finite, within :data:`MAX_REACH` of the base, a proper rotation."""
+    if not isinstance(target, pin.SE3):
+        raise InputError(f"target: expected a pose (pin.SE3), got {type(target).__name__}")
+    p, R = target.translation, target.rotation
+    if not math.isfinite(float(p.sum() + R.sum())):  # one check catches any NaN or inf
+        raise InputError("target: position and rotation must be finite (no NaN or inf)")
     if float(np.abs(p).max()) > MAX_REACH:
         raise InputError(
             f"target: position {p.tolist()} m is more than {MAX_REACH:g} m from the base frame; is it in metres?"
         )
-    norm = math.sqrt(float(q @ q))
-    if abs(norm - 1.0) > 1e-3:
-        raise InputError(f"target: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
-    if abs(norm - 1.0) > 1e-12 and warn is not None:
-        warn(f"target quaternion norm {norm:.9f} normalised to 1")
-    return p, q / norm
+    if np.abs(R @ R.T - np.eye(3)).max() > 1e-9 or np.linalg.det(R) < 0:
+        raise InputError("target: the rotation is not a proper rotation matrix")
+    return target
 
 
 def solve(
     robot,
-    position,
-    quaternion_wxyz,
+    target: pin.SE3,
     *,
     frame: str | None = None,
     seed_q=None,
     hand: dict | None = None,
     backend: str = "pinocchio",
     tolerance: float = TOLERANCE,
-    time_budget: float = 0.005,
-    max_restarts: int = 1000,
+    max_restarts: int = IK_RESTARTS,
+    time_budget: float | None = None,
     rng: np.random.Generator | int | None = 0,
-    warn=None,
 ) -> IKResult:
-    """Solve for ``frame`` (default: the robot's tool frame) at the target pose.
+    """Solve for ``frame`` (default: the robot's tool frame) at ``target`` (a pose in the base frame).
 
     ``seed_q`` (model.nq, default: the home posture) seeds the first attempt; ``hand`` holds
-    named hand joints during the solve. Random restarts draw from ``rng`` (a seed), so
-    results are reproducible. ``time_budget`` (s) bounds the whole solve.
+    named hand joints during the solve. A solve is a fixed sequence of attempts (iteration
+    caps, ``max_restarts`` restarts from the seed table and then from ``rng``, a seed), so
+    the same inputs give the same result on every machine. ``time_budget`` (s), only where
+    given, also stops the solve on the wall clock (then results depend on the machine's speed).
     """
-    p, quat = check_target(position, quaternion_wxyz, warn=warn)
-    if not (time_budget > 0 and math.isfinite(time_budget)):
+    check_target(target)
+    if time_budget is not None and not (time_budget > 0 and math.isfinite(time_budget)):
         raise InputError(f"IK time budget must be a positive number of seconds, got {time_budget}")
-    if backend not in BACKENDS:
-        raise InputError(f"unknown IK backend {backend!r} (choose from {', '.join(BACKENDS)})")
+    if isinstance(max_restarts, bool) or not isinstance(max_restarts, int) or max_restarts < 0:
+        raise InputError(f"IK restarts must be a whole number >= 0, got {max_restarts!r}")
+    if backend not in IK_BACKENDS:
+        raise InputError(f"unknown IK backend {backend!r} (choose from {', '.join(IK_BACKENDS)})")
     fid = robot.frame_id(frame)
     if seed_q is None:
         seed = robot.home
@@ -125,17 +123,15 @@ def solve(
         seed = np.minimum(np.maximum(seed, robot.lower), robot.upper)
     if hand:
         seed = robot.with_hand(seed, hand)
-    return _solver(robot, fid, backend).solve(
-        p, matrix_from_quat(quat), seed, tolerance, time_budget, max_restarts, rng
-    )
+    return _solver(robot, fid, backend).solve(target, seed, tolerance, max_restarts, time_budget, rng)
 
 
 _solvers: dict[tuple, object] = {}
 
 
 def _solver(robot, frame_id: int, backend: str):
-    """One solver object per robot, frame and backend (they hold work buffers and tables)."""
-    key = (id(robot), frame_id, backend)
+    """One solver object per robot content, frame and backend (they hold work buffers and tables)."""
+    key = (robot.digest, frame_id, backend)
     if key not in _solvers:
         _solvers[key] = (
             PinocchioIK(robot, frame_id) if backend == "pinocchio" else MinkIK(robot, robot.model.frames[frame_id].name)
@@ -173,8 +169,6 @@ class PinocchioIK:
 
     def _jacobian_error(self, q: np.ndarray, target):
         """(J (6, n_arm) in the frame, pose error log6 (6,)) at ``q``; one kinematics pass."""
-        import pinocchio as pin
-
         model, data, fid = self.robot.model, self.data, self.frame_id
         pin.computeJointJacobians(model, data, q)  # forward kinematics and every joint's Jacobian
         placement = pin.updateFramePlacement(model, data, fid)
@@ -184,7 +178,7 @@ class PinocchioIK:
     def _error(self, q: np.ndarray, target) -> np.ndarray:
         return self._jacobian_error(q, target)[1]
 
-    def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float):
+    def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float | None):
         tol2 = tolerance * tolerance
         jac, err = self._jacobian_error(q, target)
         cost = float(err @ err)
@@ -195,7 +189,7 @@ class PinocchioIK:
         for it in range(iterations):
             if cost <= tol2:
                 return q, err, it, True
-            if clock() > deadline:
+            if deadline is not None and clock() > deadline:
                 return q, err, it, False
             normal = jac @ jac.T
             normal.flat[::7] += damping
@@ -222,13 +216,10 @@ class PinocchioIK:
                     return q, err, it + 1, False
         return q, err, iterations, cost <= tol2
 
-    def solve(self, p, R, seed, tolerance, time_budget, max_restarts, rng) -> IKResult:
-        import pinocchio as pin
-
+    def solve(self, target, seed, tolerance, max_restarts, time_budget, rng) -> IKResult:
         table = _seed_table(self.robot, self.frame_id)  # built once per robot and frame, before the clock
         start = time.perf_counter()
-        deadline = start + time_budget
-        target = pin.SE3(R, p)
+        deadline = None if time_budget is None else start + time_budget
         seeds = None
         q, best_q, best_err = seed, seed, None
         total, restarts = 0, 0
@@ -238,29 +229,20 @@ class PinocchioIK:
             total += its
             if best_err is None or err @ err < best_err @ best_err:
                 best_q, best_err = q, err
-            if ok or time.perf_counter() > deadline or restarts >= max_restarts:
+            if ok or restarts >= max_restarts or (deadline is not None and time.perf_counter() > deadline):
                 break
             restarts += 1
             q = seed.copy()
             if seeds is None:  # the first attempt failed: now look for table poses near the target
-                seeds = iter(table.nearest(p, R))
+                seeds = iter(table.nearest(target.translation, target.rotation))
             near = next(seeds, None)
             if near is None:
                 rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
                 near = rng.uniform(self.seed_lo, self.seed_hi)
             q[self.arm_q] = near
             iterations = self.restart_iterations
-        return _result(
-            self.robot,
-            best_q,
-            best_err,
-            total,
-            restarts,
-            start,
-            "pinocchio",
-            tolerance,
-            self.robot.model.frames[self.frame_id].name,
-        )
+        frame = self.robot.model.frames[self.frame_id].name
+        return _result(self.robot, best_q, best_err, total, restarts, start, "pinocchio", tolerance, frame, deadline)
 
 
 class _SeedTable:
@@ -271,7 +253,6 @@ class _SeedTable:
     ROTATION_WEIGHT = 1.0  # m per unit of quaternion distance
 
     def __init__(self, robot, frame_id: int, seed: int = 12345):
-        import pinocchio as pin
         from scipy.spatial import cKDTree
 
         rng = np.random.default_rng(seed)
@@ -289,11 +270,7 @@ class _SeedTable:
         self.tree = cKDTree(keys)
 
     def _key(self, p, R):
-        import pinocchio as pin
-
-        quat = pin.Quaternion(R).coeffs()  # x, y, z, w
-        quat = quat if quat[3] >= 0 else -quat
-        return np.concatenate([p, self.ROTATION_WEIGHT * quat])
+        return np.concatenate([p, self.ROTATION_WEIGHT * quaternion_xyzw(R)])
 
     def nearest(self, p, R) -> np.ndarray:
         """(K, n_arm) arm configurations whose poses are nearest (p, R), nearest first."""
@@ -305,7 +282,8 @@ _tables: dict[tuple[str, int], _SeedTable] = {}
 
 
 def _seed_table(robot, frame_id: int) -> _SeedTable:
-    key = (robot.name, frame_id)
+    """The seed table of a robot's frame, keyed on the robot's content (its file and URDFs), not its name."""
+    key = (robot.digest, frame_id)
     if key not in _tables:
         _tables[key] = _SeedTable(robot, frame_id)
     return _tables[key]
@@ -318,7 +296,7 @@ def _as_slice(index: np.ndarray):
     return index
 
 
-def _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame) -> IKResult:
+def _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame, deadline) -> IKResult:
     pos_err, rot_err = math.sqrt(float(err[:3] @ err[:3])), math.sqrt(float(err[3:] @ err[3:]))
     inside = robot.in_limits(q)
     converged = bool(math.hypot(pos_err, rot_err) <= tolerance and inside)
@@ -329,7 +307,8 @@ def _result(robot, q, err, iterations, restarts, start, backend, tolerance, fram
         elif pos_err > 0.05:  # far off after every restart: outside the workspace
             reason = REASON_UNREACHABLE
         else:
-            reason = REASON_TIME if restarts else REASON_ITERATIONS
+            timed_out = deadline is not None and time.perf_counter() > deadline
+            reason = REASON_TIME if timed_out else (REASON_RESTARTS if restarts else REASON_ITERATIONS)
     return IKResult(
         q, converged, pos_err, rot_err, iterations, time.perf_counter() - start, backend, restarts, reason, frame
     )
@@ -389,16 +368,12 @@ class MinkIK:
         q[self.q_of] = qpos[self.qpos_of]
         return q
 
-    def solve(self, p, R, seed, tolerance, time_budget, max_restarts, rng) -> IKResult:
+    def solve(self, goal, seed, tolerance, max_restarts, time_budget, rng) -> IKResult:
         import mink
 
         start = time.perf_counter()
-        deadline = start + time_budget
-        import pinocchio as pin
-
-        target = mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(R), p)
-        goal = pin.SE3(R, p)
-        self.task.set_target(target)
+        deadline = None if time_budget is None else start + time_budget
+        self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(goal.rotation), goal.translation))
         lo, hi = self.robot.lower[self.arm_q], self.robot.upper[self.arm_q]
         q, best_q, best_err, total, restarts = seed.copy(), seed.copy(), None, 0, 0
         iterations = self.first_iterations
@@ -406,7 +381,7 @@ class MinkIK:
             self.configuration.update(self._to_mj(q))
             err = self.task.compute_error(self.configuration)
             for _ in range(iterations):
-                if err @ err <= tolerance * tolerance or time.perf_counter() > deadline:
+                if err @ err <= tolerance * tolerance or (deadline is not None and time.perf_counter() > deadline):
                     break
                 try:
                     v = mink.solve_ik(
@@ -428,11 +403,12 @@ class MinkIK:
             err = self._check._error(q, goal)
             if best_err is None or err @ err < best_err @ best_err:
                 best_q, best_err = q, err
-            if err @ err <= tolerance * tolerance or time.perf_counter() > deadline or restarts >= max_restarts:
+            timed_out = deadline is not None and time.perf_counter() > deadline
+            if err @ err <= tolerance * tolerance or timed_out or restarts >= max_restarts:
                 break
             restarts += 1
             rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
             q = seed.copy()
             q[self.arm_q] = rng.uniform(lo, hi)
             iterations = self.restart_iterations
-        return _result(self.robot, best_q, best_err, total, restarts, start, "mink", tolerance, self.frame)
+        return _result(self.robot, best_q, best_err, total, restarts, start, "mink", tolerance, self.frame, deadline)

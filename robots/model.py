@@ -1,64 +1,175 @@
 """Robot models: a Pinocchio model (kinematics only) and a MuJoCo model from the same URDFs.
 
-A robot is described in ``robots/data/<name>.yaml`` (see the shipped files): the
-example-robot-data model, the arm and hand joints, the tool frame used for grasping, the
-home posture, and for a composed robot the hand model and its mount transform on the arm.
-Configurations ``q`` are Pinocchio's (``model.nq``); joints are mapped between Pinocchio
-and MuJoCo by name, never by index. Poses are (R 3x3, p in m) in the robot base frame;
-quaternions, where they appear, are (w, x, y, z).
+A robot is described by a robot file (``format: lfo-robot``; the shipped ones are in
+``robots/data/``): the arm's URDF (an example-robot-data model by name, or a URDF file
+relative to the robot file), the arm and hand joints, the tool frame used for grasping,
+the home posture, optional narrower joint limits, the hand's grasp map (a shipped map by
+name, or a file relative to the robot file), and for a composed robot the hand's URDF and
+its mount on the arm. Configurations ``q`` are Pinocchio's (``model.nq``); joints are
+mapped between Pinocchio and MuJoCo by name, never by index. Poses are ``pin.SE3`` in the
+robot base frame (m).
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import re
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
-from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
+import pinocchio as pin
+from pydantic import Field, StrictStr, ValidationInfo, field_validator, model_validator
 
 from lfo_base.errors import InputError, NotFoundError, ValidationError
 from lfo_base.mj import import_mujoco
-from lfo_base.yamlio import load_yaml_file, parse_yaml
+from lfo_base.models import FileModel, Name, Number, RotationRows, Vec3, parse_model, relative_file
+from lfo_base.poses import make_pose, quaternion_wxyz
+from lfo_base.yamlio import parse_yaml, read_user_text
 
 FORMAT = "lfo-robot"
+_IDENTITY = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+
+
+def _folder(info: ValidationInfo) -> Path | None:
+    return (info.context or {}).get("folder")
+
+
+def _no_model_and_urdf(model: str | None, urdf: str | None, what: str) -> None:
+    if (model is None) == (urdf is None):
+        raise ValueError(f"{what} needs exactly one of 'model' (an example-robot-data name) and 'urdf' (a file)")
+
+
+class Mount(FileModel):
+    """Where the hand's root link sits on the arm's parent frame: position (m) and rotation rows."""
+
+    position: Vec3 = (0.0, 0.0, 0.0)
+    rotation: RotationRows = _IDENTITY
+
+    def pose(self) -> pin.SE3:
+        return make_pose(self.rotation, self.position)
+
+
+class Attachment(FileModel):
+    """A hand (its own URDF) mounted on a frame of the arm."""
+
+    model: Name | None = None
+    urdf: Name | None = None
+    parent_frame: Name
+    mount: Mount = Mount()
+
+    @field_validator("urdf")
+    @classmethod
+    def _urdf_exists(cls, value: str | None, info: ValidationInfo) -> str | None:
+        if value is not None:
+            relative_file(value, _folder(info), "URDF")
+        return value
+
+    @model_validator(mode="after")
+    def _one_source(self) -> Attachment:
+        _no_model_and_urdf(self.model, self.urdf, "the attached hand")
+        return self
+
+
+class RobotFile(FileModel):
+    """A robot file as written (see the shipped ``robots/data/*.yaml``)."""
+
+    format: Literal["lfo-robot"]
+    version: Literal[1]
+    name: Name
+    description: StrictStr = ""
+    model: Name | None = None  # example-robot-data loader name
+    urdf: Name | None = None  # or a URDF file, relative to this file
+    arm_joints: Annotated[list[Name], Field(min_length=1)]
+    hand_joints: list[Name] = []
+    tool_frame: Name
+    hand: Name | None = None  # a shipped grasp map's name, or a grasp-map file relative to this file
+    home: Literal["srdf"] | dict[Name, Number] = "srdf"
+    limits: Literal["urdf"] | dict[Name, tuple[Number, Number]] = "urdf"
+    attach: Attachment | None = None
+
+    @field_validator("urdf")
+    @classmethod
+    def _urdf_exists(cls, value: str | None, info: ValidationInfo) -> str | None:
+        if value is not None:
+            relative_file(value, _folder(info), "URDF")
+        return value
+
+    @field_validator("hand")
+    @classmethod
+    def _hand_file_exists(cls, value: str | None, info: ValidationInfo) -> str | None:
+        if value is not None and is_file_reference(value):
+            relative_file(value, _folder(info), "grasp map")
+        return value
+
+    @field_validator("limits")
+    @classmethod
+    def _ordered_limits(cls, value):
+        for joint, (lower, upper) in ({} if value == "urdf" else value).items():
+            if not lower < upper:
+                raise ValueError(f"joint {joint!r}: lower limit {lower:g} is not below upper {upper:g}")
+        return value
+
+    @model_validator(mode="after")
+    def _consistent(self) -> RobotFile:
+        _no_model_and_urdf(self.model, self.urdf, "the robot")
+        joints = self.arm_joints + self.hand_joints
+        twice = sorted({j for j in joints if joints.count(j) > 1})
+        if twice:
+            raise ValueError(f"joint {twice[0]!r} is listed twice")
+        if self.home == "srdf" and self.model is None:
+            raise ValueError("home 'srdf' needs an example-robot-data model; give the home posture joint by joint")
+        return self
+
+
+def is_file_reference(value: str) -> bool:
+    """Whether a name in a robot file is a file path (it has a folder or a YAML suffix) rather than a name."""
+    return value.endswith((".yaml", ".yml")) or "/" in value or os.sep in value
 
 
 @dataclass(frozen=True)
-class Attachment:
-    model: str
+class HandMount:
+    model: str  # what the hand is built from, for people: "example-robot-data NAME" or the URDF's path
+    urdf: Path
     parent_frame: str
-    rotation: np.ndarray
-    position: np.ndarray
+    mount: pin.SE3
 
 
 @dataclass(frozen=True)
 class RobotSpec:
+    """A robot file resolved: absolute URDF paths, the hand's grasp map as a name or a file."""
+
     name: str
     description: str
-    model: str
+    model: str  # what the arm is built from, for people: "example-robot-data NAME" or the URDF's path
+    urdf: Path
+    srdf: Path | None
+    srdf_posture: str | None
     arm_joints: tuple[str, ...]
     hand_joints: tuple[str, ...]
     tool_frame: str
-    hand: str | None
+    hand: str | Path | None
     home: str | dict[str, float]
-    attach: Attachment | None = None
-    source: str = ""
+    limits: dict[str, tuple[float, float]]
+    attach: HandMount | None
+    source: str  # how errors name the file
+    file: Path | None  # the user's robot file; None for a shipped robot
+    digest: str  # SHA-256 of the robot file and every URDF it builds from
 
 
-def _urdf_of(loader_name: str) -> tuple[Path, Path | None, str | None]:
+def _urdf_of(loader_name: str, source: str, where: str) -> tuple[Path, Path | None, str | None]:
     """(URDF path, SRDF path or None, SRDF posture name) of an example-robot-data robot."""
     from example_robot_data.robots_loader import ROBOTS
     from example_robot_data.utils import getModelPath
 
     if loader_name not in ROBOTS:
-        raise NotFoundError(f"example-robot-data has no robot {loader_name!r}")
+        raise ValidationError(source, None, where, f"example-robot-data has no robot {loader_name!r}")
     loader = ROBOTS[loader_name]
     relative = os.path.join(loader.path, loader.urdf_subpath, loader.urdf_filename)
     root = Path(getModelPath(relative))
@@ -69,65 +180,49 @@ def _urdf_of(loader_name: str) -> tuple[Path, Path | None, str | None]:
     return urdf, srdf if srdf and srdf.exists() else None, getattr(loader, "ref_posture", None)
 
 
-def parse_spec(data: Any, source: str) -> RobotSpec:
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise ValidationError(source, None, "format", f"expected {FORMAT!r}")
-    for key in ("name", "model", "arm_joints", "tool_frame"):
-        if key not in data:
-            raise ValidationError(source, None, key, "is missing")
-    for key in ("name", "model", "tool_frame"):
-        if not isinstance(data[key], str) or not data[key]:
-            raise ValidationError(source, None, key, "must be a non-empty name")
-    for key in ("arm_joints", "hand_joints"):
-        joints = data.get(key) or []
-        if not isinstance(joints, list) or not all(isinstance(j, str) and j for j in joints):
-            raise ValidationError(source, data["name"], key, "must be a list of joint names")
-    if not data["arm_joints"]:
-        raise ValidationError(source, data["name"], "arm_joints", "must name at least one joint")
+def _erd(name: str) -> str:
+    return f"example-robot-data {name}"
+
+
+def parse_spec(data: Any, source: str, folder: Path | None = None, text: str | None = None) -> RobotSpec:
+    """A robot file's data resolved into a :class:`RobotSpec`; ``folder`` anchors relative paths."""
+    raw = parse_model(RobotFile, data, source, context={"folder": folder})
+    srdf = posture = None
+    if raw.model is not None:
+        urdf, srdf, posture = _urdf_of(raw.model, source, "model")
+    else:
+        urdf = relative_file(raw.urdf, folder, "URDF")
     attach = None
-    if data.get("attach"):
-        raw = data["attach"]
-        if not isinstance(raw, dict) or not all(isinstance(raw.get(k), str) for k in ("model", "parent_frame")):
-            raise ValidationError(source, data["name"], "attach", "must be a mapping with model and parent_frame")
-        mount = raw.get("mount") or {}
-        if not isinstance(mount, dict):
-            raise ValidationError(source, data["name"], "attach.mount", "must be a mapping with rotation and position")
-        try:
-            rotation = np.asarray(mount.get("rotation", np.eye(3)), dtype=float)
-            position = np.asarray(mount.get("position", [0, 0, 0]), dtype=float)
-        except (TypeError, ValueError):
-            raise ValidationError(
-                source, data["name"], "attach.mount", "rotation and position must be numbers"
-            ) from None
-        if (
-            rotation.shape != (3, 3)
-            or not np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-6)
-            or np.linalg.det(rotation) < 0
-        ):
-            raise ValidationError(source, data["name"], "attach.mount.rotation", "must be a proper 3x3 rotation matrix")
-        if position.shape != (3,) or not np.all(np.isfinite(position)):
-            raise ValidationError(source, data["name"], "attach.mount.position", "must be three finite numbers (m)")
-        attach = Attachment(raw["model"], raw["parent_frame"], rotation, position)
-    home = data.get("home", "srdf")
-    if not (
-        home == "srdf"
-        or (
-            isinstance(home, dict)
-            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in home.values())
-        )
-    ):
-        raise ValidationError(source, data["name"], "home", "must be 'srdf' or a mapping of joint to rad")
+    if raw.attach is not None:
+        if raw.attach.model is not None:
+            hand_urdf, what = _urdf_of(raw.attach.model, source, "attach.model")[0], _erd(raw.attach.model)
+        else:
+            hand_urdf, what = relative_file(raw.attach.urdf, folder, "URDF"), raw.attach.urdf
+        attach = HandMount(what, hand_urdf, raw.attach.parent_frame, raw.attach.mount.pose())
+    hand: str | Path | None = raw.hand
+    if raw.hand is not None and is_file_reference(raw.hand):
+        hand = relative_file(raw.hand, folder, "grasp map").resolve()
+    digest = hashlib.sha256((text if text is not None else repr(data)).encode("utf-8"))
+    for path in (urdf, attach.urdf if attach else None):
+        if path is not None:
+            digest.update(path.read_bytes())
     return RobotSpec(
-        name=str(data["name"]),
-        description=str(data.get("description", "")),
-        model=str(data["model"]),
-        arm_joints=tuple(data["arm_joints"]),
-        hand_joints=tuple(data.get("hand_joints") or ()),
-        tool_frame=str(data["tool_frame"]),
-        hand=data.get("hand"),
-        home=home,
+        name=raw.name,
+        description=raw.description,
+        model=_erd(raw.model) if raw.model is not None else raw.urdf,
+        urdf=urdf,
+        srdf=srdf,
+        srdf_posture=posture,
+        arm_joints=tuple(raw.arm_joints),
+        hand_joints=tuple(raw.hand_joints),
+        tool_frame=raw.tool_frame,
+        hand=hand,
+        home=raw.home,
+        limits={} if raw.limits == "urdf" else {j: (float(lo), float(hi)) for j, (lo, hi) in raw.limits.items()},
         attach=attach,
         source=source,
+        file=None,
+        digest=digest.hexdigest(),
     )
 
 
@@ -136,19 +231,30 @@ def robot_names() -> list[str]:
     return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
 
 
-def load_spec(name_or_path: str) -> RobotSpec:
-    """A shipped robot by name, or a user robot YAML by path."""
-    if name_or_path.endswith((".yaml", ".yml")) or os.sep in name_or_path:
-        return parse_spec(load_yaml_file(name_or_path), name_or_path)
-    if name_or_path not in robot_names():
-        raise NotFoundError(f"unknown robot {name_or_path!r} (known: {', '.join(robot_names())})")
-    text = resources.files("robots").joinpath("data", f"{name_or_path}.yaml").read_text(encoding="utf-8")
-    return parse_spec(parse_yaml(text, f"robots/data/{name_or_path}.yaml"), f"robots/data/{name_or_path}.yaml")
+def load_spec(name_or_path: str | os.PathLike) -> RobotSpec:
+    """A shipped robot by name, or a robot file by path (anything with a folder or a .yaml suffix)."""
+    name = str(name_or_path)
+    if is_file_reference(name):
+        path = Path(name).expanduser()
+        text = read_user_text(path)
+        spec = parse_spec(parse_yaml(text, name), name, path.resolve().parent, text)
+        return _with_file(spec, path.resolve())
+    if name not in robot_names():
+        raise NotFoundError(f"unknown robot {name!r} (known: {', '.join(robot_names())}; or give a robot file)")
+    source = f"robots/data/{name}.yaml"
+    text = resources.files("robots").joinpath("data", f"{name}.yaml").read_text(encoding="utf-8")
+    return parse_spec(parse_yaml(text, source), source, None, text)
+
+
+def _with_file(spec: RobotSpec, path: Path) -> RobotSpec:
+    from dataclasses import replace
+
+    return replace(spec, file=path)
 
 
 @dataclass
 class Robot:
-    """A robot's kinematics. ``model``/``data`` are Pinocchio's; ``q`` is (model.nq,)."""
+    """A robot's kinematics. ``model`` is Pinocchio's; ``q`` is (model.nq,)."""
 
     spec: RobotSpec
     model: Any
@@ -165,6 +271,16 @@ class Robot:
     def name(self) -> str:
         return self.spec.name
 
+    @property
+    def digest(self) -> str:
+        """SHA-256 of the robot file and its URDFs: what caches of this robot are keyed on."""
+        return self.spec.digest
+
+    @property
+    def joint_names(self) -> list[str]:
+        """Every joint of the model, in the order of ``q``."""
+        return [self.model.names[j] for j in range(1, self.model.njoints)]
+
     def frame_id(self, frame: str | None) -> int:
         if frame is None:
             return self.tool_frame_id
@@ -173,15 +289,12 @@ class Robot:
             raise NotFoundError(f"robot {self.name!r} has no frame {frame!r} (frames: {', '.join(names)})")
         return self.model.getFrameId(frame)
 
-    def fk(self, q: np.ndarray, frame: str | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """(R, p) of ``frame`` (default: the tool frame) in the base frame at ``q``."""
-        import pinocchio as pin
-
+    def fk(self, q: np.ndarray, frame: str | None = None) -> pin.SE3:
+        """Pose of ``frame`` (default: the tool frame) in the base frame at ``q``."""
         data = self.model.createData()
         fid = self.frame_id(frame)
         pin.framesForwardKinematics(self.model, data, np.asarray(q, dtype=float))
-        placement = data.oMf[fid]
-        return placement.rotation.copy(), placement.translation.copy()
+        return data.oMf[fid].copy()
 
     def with_hand(self, q: np.ndarray, hand: dict[str, float] | None) -> np.ndarray:
         """``q`` with the named hand joints set (rad or m)."""
@@ -221,57 +334,50 @@ class Robot:
         return rows
 
     def mujoco(self):
-        """The MuJoCo model of the same robot (built on first use): (MjModel, joint name -> qpos address)."""
+        """The MuJoCo model of the same robot (built on first use): (MjModel, joint name -> qpos address, prefix)."""
         if self._mujoco is None:
             self._mujoco = build_mujoco(self.spec)
         return self._mujoco
 
 
-@lru_cache(maxsize=16)
-def load_robot(name_or_path: str) -> Robot:
-    """A robot by name (``lfo robots list``) or YAML path; cached, so a second load is free."""
-    import pinocchio as pin
+_robots: dict[tuple[str, str], Robot] = {}
 
+
+def load_robot(name_or_path: str | os.PathLike) -> Robot:
+    """A robot by name (``lfo robots list``) or robot file; built once per content.
+
+    The robot file and its URDFs are read on every call and the robot is rebuilt when
+    their content changed, so an edited file is never served stale.
+    """
     spec = load_spec(name_or_path)
-    urdf, srdf, posture = _urdf_of(spec.model)
-    model = pin.buildModelFromUrdf(str(urdf))
+    key = (spec.digest, str(spec.file))
+    if key not in _robots:
+        _robots[key] = _build(spec)
+    return _robots[key]
+
+
+def _build(spec: RobotSpec) -> Robot:
+    model = pin.buildModelFromUrdf(str(spec.urdf))
     if spec.attach is not None:
-        hand_urdf, _, _ = _urdf_of(spec.attach.model)
-        hand = pin.buildModelFromUrdf(str(hand_urdf))
+        hand = pin.buildModelFromUrdf(str(spec.attach.urdf))
         if not model.existFrame(spec.attach.parent_frame):
-            raise ValidationError(
-                spec.source, spec.name, "attach.parent_frame", f"no frame {spec.attach.parent_frame!r}"
-            )
-        mount = pin.SE3(spec.attach.rotation, spec.attach.position)
-        model = pin.appendModel(model, hand, model.getFrameId(spec.attach.parent_frame), mount)
-    for joint in spec.arm_joints + spec.hand_joints:
-        if not model.existJointName(joint):
-            raise ValidationError(spec.source, spec.name, "joints", f"the model has no joint {joint!r}")
+            raise ValidationError(spec.source, None, "attach.parent_frame", f"the arm has no frame {spec.attach.parent_frame!r}")
+        model = pin.appendModel(model, hand, model.getFrameId(spec.attach.parent_frame), spec.attach.mount)
+    for role, joints in (("arm_joints", spec.arm_joints), ("hand_joints", spec.hand_joints)):
+        for joint in joints:
+            if not model.existJointName(joint):
+                raise ValidationError(spec.source, None, role, f"the model has no joint {joint!r}")
+            if model.nqs[model.getJointId(joint)] != 1:
+                raise ValidationError(spec.source, None, role, f"joint {joint!r} is not a 1-DoF joint")
     if not model.existFrame(spec.tool_frame):
-        raise ValidationError(spec.source, spec.name, "tool_frame", f"the model has no frame {spec.tool_frame!r}")
+        raise ValidationError(spec.source, None, "tool_frame", f"the model has no frame {spec.tool_frame!r}")
+    lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
+    _narrow_limits(spec, model, lower, upper)
+    home = np.clip(_home(spec, model), lower, upper)
 
     def q_index(names):
-        out = []
-        for n in names:
-            jid = model.getJointId(n)
-            if model.nqs[jid] != 1:
-                raise ValidationError(spec.source, spec.name, "joints", f"joint {n!r} is not a 1-DoF joint")
-            out.append(model.idx_qs[jid])
-        return np.asarray(out, dtype=int)
+        return np.asarray([model.idx_qs[model.getJointId(n)] for n in names], dtype=int)
 
-    home = pin.neutral(model)
-    if spec.home == "srdf":
-        if srdf is None or posture is None:
-            raise ValidationError(spec.source, spec.name, "home", "the model has no SRDF posture; list the joints")
-        pin.loadReferenceConfigurations(model, str(srdf), False)
-        home = np.array(model.referenceConfigurations[posture])
-    else:
-        for joint, value in spec.home.items():
-            if not model.existJointName(joint):
-                raise ValidationError(spec.source, spec.name, f"home.{joint}", "is not a joint of the model")
-            home[model.idx_qs[model.getJointId(joint)]] = float(value)
-    lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
-    home = np.clip(home, lower, upper)
     arm_v = np.asarray([model.idx_vs[model.getJointId(n)] for n in spec.arm_joints], dtype=int)
     return Robot(
         spec,
@@ -286,6 +392,36 @@ def load_robot(name_or_path: str) -> Robot:
     )
 
 
+def _home(spec: RobotSpec, model) -> np.ndarray:
+    home = pin.neutral(model)
+    if spec.home == "srdf":
+        if spec.srdf is None or spec.srdf_posture is None:
+            raise ValidationError(spec.source, None, "home", "the model has no SRDF posture; list the joints")
+        pin.loadReferenceConfigurations(model, str(spec.srdf), False)
+        return np.array(model.referenceConfigurations[spec.srdf_posture])
+    for joint, value in spec.home.items():
+        if not model.existJointName(joint):
+            raise ValidationError(spec.source, None, f"home.{joint}", "is not a joint of the model")
+        home[model.idx_qs[model.getJointId(joint)]] = float(value)
+    return home
+
+
+def _narrow_limits(spec: RobotSpec, model, lower: np.ndarray, upper: np.ndarray) -> None:
+    """Apply the robot file's ``limits`` (within the URDF's) to ``lower``/``upper`` in place."""
+    for joint, (lo, hi) in spec.limits.items():
+        if joint not in spec.arm_joints + spec.hand_joints:
+            raise ValidationError(spec.source, None, f"limits.{joint}", "is not an arm or hand joint of the robot")
+        i = model.idx_qs[model.getJointId(joint)]
+        if lo < lower[i] - 1e-9 or hi > upper[i] + 1e-9:
+            raise ValidationError(
+                spec.source,
+                None,
+                f"limits.{joint}",
+                f"[{lo:g}, {hi:g}] is outside the URDF's limits [{lower[i]:g}, {upper[i]:g}]",
+            )
+        lower[i], upper[i] = lo, hi
+
+
 # -- MuJoCo --------------------------------------------------------------------------------
 def _kinematic_urdf(urdf: Path, geometry: bool = False) -> str:
     """The URDF with visuals and inertials removed (and collisions too, unless ``geometry``)
@@ -294,16 +430,13 @@ def _kinematic_urdf(urdf: Path, geometry: bool = False) -> str:
     MuJoCo can draw the robot (the visual meshes are COLLADA, which MuJoCo cannot read)."""
     tree = ET.parse(urdf)
     root = tree.getroot()
-    robots_dir = urdf.parents[2]  # .../example-robot-data/robots
     removed = ("visual", "inertial") if geometry else ("visual", "collision", "inertial")
     for link in root.findall("link"):
         for tag in removed:
             for element in link.findall(tag):
                 link.remove(element)
         for mesh in link.iter("mesh"):
-            name = mesh.get("filename", "")
-            if name.startswith("package://example-robot-data/robots/"):
-                mesh.set("filename", str(robots_dir / name[len("package://example-robot-data/robots/") :]))
+            mesh.set("filename", str(_mesh_path(mesh.get("filename", ""), urdf.parent)))
     for element in root.findall("mujoco"):
         root.remove(element)
     extension = ET.SubElement(root, "mujoco")
@@ -319,6 +452,19 @@ def _kinematic_urdf(urdf: Path, geometry: bool = False) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
+_ERD_PACKAGE = "package://example-robot-data/robots/"
+
+
+def _mesh_path(name: str, folder: Path) -> Path:
+    """A URDF mesh reference as a file: example-robot-data's ``package://`` URIs, else relative to the URDF."""
+    if name.startswith(_ERD_PACKAGE):
+        from example_robot_data.utils import getModelPath
+
+        relative = name[len(_ERD_PACKAGE) :]
+        return Path(getModelPath(relative)) / relative
+    return Path(name) if Path(name).is_absolute() else folder / name
+
+
 def _spec_from_urdf(urdf: Path, geometry: bool = False):
     mujoco = import_mujoco()
 
@@ -332,20 +478,15 @@ def _spec_from_urdf(urdf: Path, geometry: bool = False):
 
 def robot_spec(spec: RobotSpec, geometry: bool = False):
     """(MjSpec, hand prefix) of the robot, hand attached; ``geometry`` keeps collision shapes to draw."""
-    mujoco = import_mujoco()
-
-    urdf, _, _ = _urdf_of(spec.model)
-    arm = _spec_from_urdf(urdf, geometry)
+    arm = _spec_from_urdf(spec.urdf, geometry)
     prefix = ""
     if spec.attach is not None:
-        hand_urdf, _, _ = _urdf_of(spec.attach.model)
-        hand = _spec_from_urdf(hand_urdf, geometry)
+        hand = _spec_from_urdf(spec.attach.urdf, geometry)
         parent = arm.body(spec.attach.parent_frame)
         if parent is None:
-            raise ValidationError(spec.source, spec.name, "attach.parent_frame", "no such body in the MuJoCo model")
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, np.ascontiguousarray(spec.attach.rotation).reshape(9))
-        frame = parent.add_frame(pos=spec.attach.position.tolist(), quat=quat.tolist())
+            raise ValidationError(spec.source, None, "attach.parent_frame", "no such body in the MuJoCo model")
+        mount = spec.attach.mount
+        frame = parent.add_frame(pos=mount.translation.tolist(), quat=quaternion_wxyz(mount).tolist())
         prefix = "hand/"
         arm.attach(hand, prefix=prefix, frame=frame)
     if geometry:

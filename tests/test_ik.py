@@ -7,6 +7,7 @@ import pinocchio as pin
 import pytest
 
 from lfo_base.errors import InputError, NotFoundError
+from lfo_base.poses import make_pose, pose_from_wxyz, rotation_distance
 from robots.ik import check_target, solve
 from robots.model import load_robot
 
@@ -19,9 +20,7 @@ def _targets(robot, n, seed, frame=None):
     for _ in range(n):
         q = robot.home.copy()
         q[robot.arm_q] = rng.uniform(robot.lower[robot.arm_q], robot.upper[robot.arm_q])
-        R, p = robot.fk(q, frame)
-        x, y, z, w = pin.Quaternion(R).coeffs()
-        out.append((p, np.array([w, x, y, z])))
+        out.append(robot.fk(q, frame))
     return out
 
 
@@ -36,38 +35,36 @@ def _targets(robot, n, seed, frame=None):
 )
 def test_round_trips_succeed_inside_the_limits(name, backend, n):
     robot = load_robot(name)
-    results = [
-        solve(robot, p, q, backend=backend, time_budget=0.5, rng=i)
-        for i, (p, q) in enumerate(_targets(robot, n, seed=7))
-    ]
+    targets = _targets(robot, n, seed=7)
+    results = [solve(robot, target, backend=backend, rng=i) for i, target in enumerate(targets)]
     ok = [r for r in results if r.converged]
     assert len(ok) >= 0.99 * n, f"{len(ok)}/{n}"
     for r in results:
         assert robot.in_limits(r.q)
-    for r, (p, _) in zip(results, _targets(robot, n, seed=7), strict=True):
+    for r, target in zip(results, targets, strict=True):
         if r.converged:
-            R, pos = robot.fk(r.q)
-            assert np.linalg.norm(pos - p) <= 1e-5
+            reached = robot.fk(r.q)
+            assert np.linalg.norm(reached.translation - target.translation) <= 1e-5
+            assert rotation_distance(reached, target) <= 1e-5
             assert r.backend == backend and r.reason is None
 
 
 def test_backends_reach_the_same_pose():
     robot = load_robot("panda")
-    for p, q in _targets(robot, 20, seed=3):
-        a = solve(robot, p, q, backend="pinocchio", time_budget=0.5)
-        b = solve(robot, p, q, backend="mink", time_budget=0.5)
+    for target in _targets(robot, 20, seed=3):
+        a = solve(robot, target, backend="pinocchio")
+        b = solve(robot, target, backend="mink")
         assert a.converged and b.converged
-        Ra, pa = robot.fk(a.q)
-        Rb, pb = robot.fk(b.q)
-        assert np.linalg.norm(pa - pb) < 2e-5 and np.linalg.norm(pin.log3(Ra.T @ Rb)) < 2e-5
+        pa, pb = robot.fk(a.q), robot.fk(b.q)
+        assert np.linalg.norm(pa.translation - pb.translation) < 2e-5 and rotation_distance(pa, pb) < 2e-5
 
 
 def test_hand_joints_are_held():
     robot = load_robot("ur5_allegro")
     hand = {"joint_1.0": 0.8, "joint_13.0": 0.5}
-    ((p, q),) = _targets(robot, 1, seed=11)
+    (target,) = _targets(robot, 1, seed=11)
     for backend in ("pinocchio", "mink"):
-        r = solve(robot, p, q, hand=hand, backend=backend, time_budget=0.5)
+        r = solve(robot, target, hand=hand, backend=backend)
         assert r.converged
         assert r.q[robot.hand_q[robot.spec.hand_joints.index("joint_1.0")]] == 0.8
         assert r.q[robot.hand_q[robot.spec.hand_joints.index("joint_13.0")]] == 0.5
@@ -75,35 +72,54 @@ def test_hand_joints_are_held():
 
 def test_other_frames_and_reproducibility():
     robot = load_robot("ur5_allegro")
-    ((p, q),) = _targets(robot, 1, seed=5, frame="tool0")
-    a = solve(robot, p, q, frame="tool0", rng=1)
-    b = solve(robot, p, q, frame="tool0", rng=1)
+    (target,) = _targets(robot, 1, seed=5, frame="tool0")
+    a = solve(robot, target, frame="tool0", rng=1)
+    b = solve(robot, target, frame="tool0", rng=1)
     assert a.converged and a.frame == "tool0" and np.array_equal(a.q, b.q)
+
+
+@pytest.mark.parametrize("backend", ["pinocchio", "mink"])
+def test_hard_and_unreachable_targets_take_the_same_steps_every_time(backend):
+    """Without a time budget the iterations and restarts are capped, not timed: same answer, bit for bit."""
+    robot = load_robot("panda")
+    far = make_pose(translation=[0.9, 0.3, 0.9])
+    runs = [solve(robot, far, backend=backend, max_restarts=8, rng=3) for _ in range(2)]
+    assert np.array_equal(runs[0].q, runs[1].q) and runs[0].iterations == runs[1].iterations
+    assert runs[0].restarts == 8 and not runs[0].converged
+    assert runs[0].reason in ("unreachable", "restarts_exhausted")
+
+
+def test_a_wall_clock_budget_only_where_asked():
+    robot = load_robot("panda")
+    r = solve(robot, make_pose(translation=[3.0, 0.0, 0.5]), max_restarts=10**6, time_budget=0.01)
+    assert not r.converged and r.reason == "unreachable" and r.seconds < 0.5 and r.restarts < 10**6
 
 
 def test_unreachable_target_reports_why():
     robot = load_robot("panda")
-    r = solve(robot, [3.0, 0.0, 0.5], [1, 0, 0, 0], time_budget=0.01)
+    r = solve(robot, make_pose(translation=[3.0, 0.0, 0.5]))
     assert not r.converged and r.reason == "unreachable" and robot.in_limits(r.q)
-    assert r.position_error > 1.0
+    assert r.position_error > 1.0 and r.restarts == 40
 
 
 def test_bad_targets():
     with pytest.raises(InputError, match="finite"):
-        check_target([0.1, float("nan"), 0.2], [1, 0, 0, 0])
-    with pytest.raises(InputError, match="norm 2"):
-        check_target([0.1, 0.1, 0.2], [2, 0, 0, 0])
-    warnings = []
-    p, q = check_target([0.1, 0.1, 0.2], [1.0005, 0, 0, 0], warn=warnings.append)
-    assert np.isclose(np.linalg.norm(q), 1.0) and warnings
-    with pytest.raises(InputError, match="expected x y z"):
-        check_target([0.1, 0.1], [1, 0, 0, 0])
+        check_target(make_pose(translation=[0.1, float("nan"), 0.2]))
+    with pytest.raises(InputError, match="more than 100 m"):
+        check_target(make_pose(translation=[0.1, 0.1, 200.0]))
+    with pytest.raises(InputError, match="not a proper rotation"):
+        check_target(pin.SE3(np.diag([1.0, 1.0, -1.0]), np.zeros(3)))
+    with pytest.raises(InputError, match="expected a pose"):
+        check_target([0.1, 0.1, 0.2])
+    down = pose_from_wxyz([0.4, 0, 0.4], [0, 1, 0, 0])
     with pytest.raises(NotFoundError, match="no frame 'gripper'.*panda_hand_tcp"):
-        solve(load_robot("panda"), [0.4, 0, 0.4], [0, 1, 0, 0], frame="gripper")
+        solve(load_robot("panda"), down, frame="gripper")
     with pytest.raises(InputError, match="backend"):
-        solve(load_robot("panda"), [0.4, 0, 0.4], [0, 1, 0, 0], backend="trac")
+        solve(load_robot("panda"), down, backend="trac")
     with pytest.raises(InputError, match="seed configuration"):
-        solve(load_robot("panda"), [0.4, 0, 0.4], [0, 1, 0, 0], seed_q=[0.0] * 3)
+        solve(load_robot("panda"), down, seed_q=[0.0] * 3)
+    with pytest.raises(InputError, match="restarts"):
+        solve(load_robot("panda"), down, max_restarts=-1)
 
 
 def test_cli_ik():
@@ -127,11 +143,6 @@ def test_cli_ik():
     assert r.returncode == 0 and "normalised" in r.stderr
 
 
-def _quat_wxyz(R):
-    x, y, z, w = pin.Quaternion(R).coeffs()
-    return np.array([w, x, y, z])
-
-
 @pytest.mark.parametrize("name", ["panda", "ur5_allegro"])
 def test_singular_and_limit_configurations_are_solved_or_reported(name):
     """Targets made by a stretched-out (singular) arm, by joints at their limits, and seeds there."""
@@ -146,13 +157,13 @@ def test_singular_and_limit_configurations_are_solved_or_reported(name):
     for label, arm in configs.items():
         q = robot.home.copy()
         q[robot.arm_q] = np.clip(arm, lo, hi)
-        R, p = robot.fk(q)
+        target = robot.fk(q)
         for seed in (None, q):  # from home, and seeded exactly at the singular / limit posture
-            r = solve(robot, p, _quat_wxyz(R), seed_q=seed, time_budget=0.5, rng=0)
+            r = solve(robot, target, seed_q=seed, rng=0)
             assert np.all(np.isfinite(r.q)) and robot.in_limits(r.q), label
             assert np.isfinite(r.position_error) and np.isfinite(r.rotation_error), label
             assert r.converged, f"{label}: {r.reason}"
-            np.testing.assert_allclose(robot.fk(r.q)[1], p, atol=1e-5)
+            np.testing.assert_allclose(robot.fk(r.q).translation, target.translation, atol=1e-5)
 
 
 @pytest.mark.parametrize("name", ["panda", "ur5_allegro"])
@@ -163,11 +174,11 @@ def test_targets_beyond_the_reach_fail_cleanly(name):
     for _ in range(3000):  # the furthest the tool frame gets from the base origin
         q = robot.home.copy()
         q[robot.arm_q] = rng.uniform(robot.lower[robot.arm_q], robot.upper[robot.arm_q])
-        reach = max(reach, float(np.linalg.norm(robot.fk(q)[1])))
+        reach = max(reach, float(np.linalg.norm(robot.fk(q).translation)))
     for extra in (0.05, 0.3, 1.0):
         for direction in ([1, 0, 0], [0, -1, 0], [0.6, 0, 0.8], [0, 0, 1]):
-            target = (reach + extra) * np.asarray(direction, dtype=float)
-            r = solve(robot, target, [0, 1, 0, 0], time_budget=0.02, rng=0)
-            assert not r.converged and r.reason in ("unreachable", "time_budget", "iteration_cap")
+            target = pose_from_wxyz((reach + extra) * np.asarray(direction, dtype=float), [0, 1, 0, 0])
+            r = solve(robot, target, max_restarts=10, rng=0)
+            assert not r.converged and r.reason in ("unreachable", "restarts_exhausted")
             assert np.all(np.isfinite(r.q)) and robot.in_limits(r.q)
             assert r.position_error > 0.5 * extra

@@ -22,6 +22,7 @@ import yaml
 from PIL import Image
 
 from lfo_base.errors import LfoError
+from lfo_base.poses import pose_from_wxyz
 
 DOC = Path(__file__).resolve().parent.parent / "docs" / "inputs.md"
 COLUMNS = ("id", "input", "accepted", "bad value tested", "error (excerpt)", "exit")
@@ -154,7 +155,7 @@ def files(tmp_path_factory):
     f["RECORD.yaml"] = save_record(record, tmp / "record.yaml")
     text = f["RECORD.yaml"].read_text()
     f["TRUNCATEDRECORD.yaml"] = tmp / "truncatedrecord.yaml"
-    f["TRUNCATEDRECORD.yaml"].write_text(text[: len(text) // 3])
+    f["TRUNCATEDRECORD.yaml"].write_text(text[: text.index("\nobject:") + 1])  # cut short at a line
     bad = copy.deepcopy(record)
     bad["robot"]["name"] = 5
     f["BADRECORD.yaml"] = _write_yaml(tmp / "badrecord.yaml", bad)
@@ -225,6 +226,7 @@ def _namespace() -> dict:
     import lfo.recognition.recognizer
     import lfo.skill.export
     import lfo.skill.record
+    import lfo.skill.render
     import lfo.skill.scene
     import lfo.skill.teach
     import lfo.synth.run
@@ -232,7 +234,6 @@ def _namespace() -> dict:
     import lfo_base.atomic
     import robots.ik
     import robots.model
-    import robots.render
     from lfo.affordance import AffordanceDB, AffordanceEntry
 
     def enter(manager):
@@ -256,7 +257,7 @@ def _namespace() -> dict:
         lfo.skill.record: ("load_record",),
         lfo.skill.scene: ("load_scene", "default_scene"),
         lfo.skill.teach: ("Teacher",),
-        robots.render: ("render_record",),
+        lfo.skill.render: ("render_record",),
         lfo.synth.run: ("render_set",),
         lfo.userfiles: ("save_file",),
         robots.ik: ("solve",),
@@ -265,7 +266,14 @@ def _namespace() -> dict:
         grasp_map.catalog: ("load_catalog",),
     }
     names = {name: getattr(module, name) for module, listed in modules.items() for name in listed}
-    return {**names, "enter": enter, "stale_save": stale_save, "np": np, "TAX": grasp_map.taxonomy.default_taxonomy()}
+    return {
+        **names,
+        "enter": enter,
+        "stale_save": stale_save,
+        "np": np,
+        "pose_from_wxyz": pose_from_wxyz,
+        "TAX": grasp_map.taxonomy.default_taxonomy(),
+    }
 
 
 def _run_py(expression: str, tmp: Path, f: dict) -> tuple[int, str]:

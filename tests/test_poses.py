@@ -111,3 +111,4 @@ def test_parse_pose_refuses_what_is_not_a_pose():
     pose = parse_pose([0, 0, 0, 1.0005, 0, 0, 0], "target", warn=warnings.append)
     np.testing.assert_allclose(pose.rotation, np.eye(3), atol=1e-15)
     assert warnings and "normalised" in warnings[0]
+

@@ -17,6 +17,7 @@ from lfo.skill.record import load_record, save_record
 from lfo.skill.scene import default_scene, load_scene, scene_from_pose
 from lfo.skill.teach import Teacher
 from lfo_base.errors import InputError, ValidationError
+from lfo_base.poses import pose_from_wxyz, pose_numbers, rotation_distance
 from robots.model import load_robot
 
 from conftest import run_lfo
@@ -53,10 +54,10 @@ def test_recorded_poses_are_reached_by_the_recorded_solutions(teacher, image, ro
     r = load_robot(robot)
     for skill in record["skills"]:
         for wp in skill["waypoints"]:
-            R, p = r.fk(np.asarray(wp["q"]))
-            np.testing.assert_allclose(p, wp["pose"]["position"], atol=2e-5)
-            w, x, y, z = wp["pose"]["quaternion_wxyz"]
-            assert np.linalg.norm(pin.log3(R.T @ pin.Quaternion(w, x, y, z).toRotationMatrix())) < 2e-5
+            reached = r.fk(np.asarray(wp["q"]))
+            np.testing.assert_allclose(reached.translation, wp["pose"]["position"], atol=2e-5)
+            recorded = pose_from_wxyz(wp["pose"]["position"], wp["pose"]["quaternion_wxyz"])
+            assert rotation_distance(reached, recorded) < 2e-5
             assert r.in_limits(np.asarray(wp["q"])) and wp["ik"]["converged"]
     grasp = record["skills"][0]
     pre, at = np.asarray(grasp["pregrasp_pose"]["position"]), np.asarray(grasp["grasp_pose"]["position"])
@@ -162,9 +163,9 @@ def test_exporters_have_the_required_fields(teacher, image):
 
 def test_scenes(tmp_path):
     s = scene_from_pose("0.4 0.1 0.02")
-    assert np.allclose(s.rotation, np.eye(3)) and s.table_height == 0.02
+    assert np.allclose(s.pose.rotation, np.eye(3)) and s.table_height == 0.02
     s = scene_from_pose("0.4 0.1 0.02 0 0 0 1")
-    assert np.allclose(s.rotation, np.diag([-1, -1, 1]))
+    assert np.allclose(s.pose.rotation, np.diag([-1, -1, 1]))
     for bad, message in [
         ("0.4 0.1", "expected"),
         ("0.4 0.1 nan", "finite"),
@@ -297,3 +298,53 @@ def test_objects_at_the_workspace_edge_give_flagged_records_without_nan(teacher,
             assert record["rejected_candidates"] and "no feasible grasp candidate" in record["flags"], text
         feasible.append(record["feasible"])
     assert feasible[2] and not feasible[6]  # the default spot is reachable, 1.2 m out is not
+
+
+# -- orientation: a turned object gets the same grasp in its own frame, recorded as planned ---------------
+TURNS = (0, 90, 180, 270)
+TURNED_OBJECTS = ("cracker_box", "banana", "mug", "chip_can", "apple", "plate", "spatula", "gelatin_box")
+
+
+def _object_frame_grasps(obj, grasp, frame, base: pin.SE3) -> list[pin.SE3]:
+    """Every candidate grasp of the strategy in the object's own frame (its declared symmetry turns and flips)."""
+    from grasp_map.strategy import grasp_candidates
+
+    return [base.actInv(c.pose) for c in grasp_candidates(obj, grasp, frame, base)]
+
+
+@pytest.mark.parametrize("robot_name", ["panda", "ur5_allegro"])
+def test_turned_objects_get_the_same_grasp_in_their_frame_recorded_as_planned(teacher, image, robot_name):
+    from grasp_map.grip_pose import hand_grip_axes
+    from grasp_map.hand_map import hand_map_for
+    from lfo_base.poses import yaw
+
+    robot = load_robot(robot_name)
+    hand_map, db = hand_map_for(robot), AffordanceDB.shipped()
+    upright = default_scene().pose
+    checked = 0
+    for key in TURNED_OBJECTS:
+        obj = default_catalog()[key]
+        for grasp_type in db.entries[key].support:
+            grasp = hand_map[grasp_type]
+            allowed = _object_frame_grasps(obj, grasp, hand_map.frame, upright)
+            reach = hand_grip_axes(hand_map.frame.axes(), grasp)[1]
+            for turn in TURNS:
+                object_pose = pin.SE3(yaw(np.radians(turn)), upright.translation)
+                scene = scene_from_pose(" ".join(map(str, pose_numbers(object_pose))))
+                plan = plan_skill(robot, hand_map, obj, scene, grasp_type, "grasp")
+                if not plan.feasible:
+                    continue
+                instruction = f"Grab the {key.replace('_', ' ')}"
+                record = teacher.teach(image, instruction, robot_name, scene, grasp_type=grasp_type).record
+                grasp_skill = record["skills"][0]
+                recorded = pose_from_wxyz(grasp_skill["grasp_pose"]["position"], grasp_skill["grasp_pose"]["quaternion_wxyz"])
+                # the record holds the planned orientation (no half-turn lost in a conversion) ...
+                assert rotation_distance(recorded, plan.candidate.pose) < 1e-6, (key, grasp_type, turn)
+                # ... its approach is where the hand's reach axis points ...
+                np.testing.assert_allclose(recorded.rotation @ reach, grasp_skill["approach_direction"], atol=1e-6)
+                # ... and in the object's frame it is one of the object's own grasps, whatever the turn
+                in_object = scene.pose.actInv(recorded)
+                gaps = [rotation_distance(in_object, a) + np.linalg.norm(in_object.translation - a.translation) for a in allowed]
+                assert min(gaps) < 1e-5, (key, grasp_type, turn, min(gaps))
+                checked += 1
+    assert checked >= 60  # feasible (object, grasp type, turn) triples: 72 on the Panda, more on the UR5

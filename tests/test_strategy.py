@@ -1,6 +1,7 @@
 """The hand-agnostic grasp strategy: candidates, approaches, pre-grasp standoff."""
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from grasp_map.catalog import default_catalog
@@ -14,7 +15,7 @@ POSITION = np.array([0.5, 0.05, 0.0])
 def _candidates(obj, grasp, hand="allegro_right", rotation=None):
     hmap = shipped_hand_map(hand)
     rotation = np.eye(3) if rotation is None else rotation
-    return grasp_candidates(CAT[obj], hmap[grasp], hmap.frame, rotation, POSITION, table_height=0.0)
+    return grasp_candidates(CAT[obj], hmap[grasp], hmap.frame, pin.SE3(rotation, POSITION), table_height=0.0)
 
 
 @pytest.mark.parametrize(
@@ -29,9 +30,10 @@ def _candidates(obj, grasp, hand="allegro_right", rotation=None):
 )
 def test_pregrasp_is_the_standoff_back_along_the_approach(obj, grasp):
     for c in _candidates(obj, grasp):
-        np.testing.assert_allclose(c.position - c.pregrasp_position, STANDOFF * c.approach, atol=1e-12)
+        np.testing.assert_allclose(c.pose.translation - c.pregrasp.translation, STANDOFF * c.approach, atol=1e-12)
+        np.testing.assert_array_equal(c.pose.rotation, c.pregrasp.rotation)
         assert abs(np.linalg.norm(c.approach) - 1.0) < 1e-12
-        assert np.allclose(c.rotation @ c.rotation.T, np.eye(3), atol=1e-12)
+        assert np.allclose(c.pose.rotation @ c.pose.rotation.T, np.eye(3), atol=1e-12)
 
 
 def test_approach_directions_follow_the_grasp_type():

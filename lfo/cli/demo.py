@@ -20,13 +20,13 @@ def run_demo(args) -> int:
     from lfo.affordance import AffordanceDB
     from lfo.skill.export import FORMATS, export
     from lfo.skill.record import save_record
+    from lfo.skill.render import render_record
     from lfo.skill.scene import default_scene
     from lfo.skill.teach import Teacher, summary_lines
     from lfo.synth.run import build_plan
     from lfo.synth.sets import set_spec
     from lfo_base.atomic import write_atomic
     from lfo_base.yamlio import load_package_yaml
-    from robots.render import render_record
 
     example = load_package_yaml("lfo", "demo.yaml")
     out = Path(args.out)

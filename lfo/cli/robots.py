@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from lfo.cli.output import emit_json, table
-from lfo.cli.values import positive
+from lfo.cli.values import integer, positive
 
 EXIT_UNREACHABLE = 4
 
@@ -21,7 +21,7 @@ def register(commands) -> None:
     q.add_argument("--json", action="store_true")
     q.set_defaults(run=run_show)
 
-    from robots import IK_BACKENDS
+    from robots import IK_BACKENDS, IK_RESTARTS
 
     p = commands.add_parser(
         "ik",
@@ -40,7 +40,15 @@ def register(commands) -> None:
     p.add_argument("--backend", choices=IK_BACKENDS, default="pinocchio", help="IK solver (default pinocchio)")
     p.add_argument("--seed-q", metavar='"q1 q2 ..."', help="seed configuration, all model.nq values (default: home)")
     p.add_argument("--hand", metavar="J=V,...", help="hand joints held during the solve")
-    p.add_argument("--budget", type=positive, default=0.05, help="time budget in seconds (default 0.05)")
+    p.add_argument(
+        "--restarts",
+        type=integer(0),
+        default=IK_RESTARTS,
+        help=f"restarts after the first attempt (default {IK_RESTARTS}); the same inputs give the same answer",
+    )
+    p.add_argument(
+        "--budget", type=positive, help="also stop after this many seconds (wall clock: results then depend on speed)"
+    )
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run_ik)
 
@@ -74,7 +82,7 @@ def run_list(args) -> int:
                     "arm_joints": len(s.arm_joints),
                     "hand_joints": len(s.hand_joints),
                     "tool_frame": s.tool_frame,
-                    "hand": s.hand,
+                    "hand": None if s.hand is None else str(s.hand),
                 }
                 for s in specs
             ]
@@ -95,14 +103,16 @@ def run_show(args) -> int:
     robot = load_robot(args.name)
     spec = robot.spec
     frames = sorted({f.name for f in robot.model.frames if f.name != "universe"})
-    R, p = robot.fk(robot.home)
+    tool = robot.fk(robot.home)
+    R, p = tool.rotation, tool.translation
     info = {
         "name": spec.name,
         "description": spec.description,
         "model": spec.model,
         "nq": robot.model.nq,
         "tool_frame": spec.tool_frame,
-        "hand": spec.hand,
+        "hand": None if spec.hand is None else str(spec.hand),
+        "file": None if spec.file is None else str(spec.file),
         "joints": robot.joint_table(),
         "home_tool_pose": {"position_m": p.tolist(), "rotation": R.tolist()},
         "frames": frames,
@@ -111,14 +121,14 @@ def run_show(args) -> int:
         info["attach"] = {
             "model": spec.attach.model,
             "parent_frame": spec.attach.parent_frame,
-            "position_m": spec.attach.position.tolist(),
-            "rotation": spec.attach.rotation.tolist(),
+            "position_m": spec.attach.mount.translation.tolist(),
+            "rotation": spec.attach.mount.rotation.tolist(),
         }
     if args.json:
         emit_json(info)
         return 0
     print(
-        f"{spec.name}: {spec.description} (example-robot-data {spec.model}"
+        f"{spec.name}: {spec.description} ({spec.model}"
         + (f" + {spec.attach.model} on {spec.attach.parent_frame}" if spec.attach else "")
         + ")"
     )
@@ -137,6 +147,7 @@ def run_show(args) -> int:
 def run_ik(args) -> int:
     import numpy as np
 
+    from lfo_base.poses import parse_pose
     from robots.ik import solve
     from robots.model import load_robot
 
@@ -156,14 +167,13 @@ def run_ik(args) -> int:
 
     result = solve(
         robot,
-        values[:3],
-        values[3:],
+        parse_pose(values, "--target", warn=warn),
         frame=args.frame,
         seed_q=seed,
         hand=hand,
         backend=args.backend,
+        max_restarts=args.restarts,
         time_budget=args.budget,
-        warn=warn,
     )
     if args.json:
         emit_json(

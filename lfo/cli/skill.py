@@ -309,7 +309,7 @@ def run_export(args) -> int:
 
 def run_render(args) -> int:
     from lfo.skill.record import load_record
-    from robots.render import render_record
+    from lfo.skill.render import render_record
 
     path = render_record(load_record(args.record), args.output, args.size)
     print(f"wrote {path}")
@@ -320,7 +320,7 @@ def run_check_map(args) -> int:
     import json
 
     from grasp_map.catalog import default_catalog
-    from grasp_map.hand_map import shipped_hand_map
+    from grasp_map.hand_map import hand_map_for
     from lfo.affordance import resolve_db
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
@@ -328,7 +328,7 @@ def run_check_map(args) -> int:
     from robots.model import load_robot
 
     robot = load_robot(args.robot)
-    hand_map = shipped_hand_map(robot.spec.hand)
+    hand_map = hand_map_for(robot)
     db = resolve_db(args.db)
     catalog = default_catalog()
     keys = [k.strip() for k in args.objects.split(",")] if args.objects else [k for k in db.keys() if k in catalog]
@@ -399,9 +399,9 @@ def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) 
     from PIL import Image, ImageDraw
 
     from grasp_map.catalog import default_catalog
+    from lfo.skill.render import RobotRenderer
     from lfo.skill.scene import default_scene
     from lfo_base.atomic import write_atomic
-    from robots.render import RobotRenderer
 
     catalog = default_catalog()
     scene = default_scene()
@@ -411,7 +411,7 @@ def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) 
         for row, plan in zip(rows, plans, strict=True):
             if row["object"] not in renderers:
                 renderers[row["object"]] = RobotRenderer(
-                    robot, catalog[row["object"]], scene.rotation, scene.position, scene.table_height, size
+                    robot, catalog[row["object"]], scene.pose, scene.table_height, size
                 )
             renderer = renderers[row["object"]]
             q = plan.steps[0].waypoints[-1].q if plan.feasible else robot.home

@@ -13,10 +13,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+import pinocchio as pin
 
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
-from lfo.synth.geometry import quat_from_matrix
 from lfo_base.errors import InputError
+from lfo_base.poses import rotation_about
 
 LIFT = 0.10  # m, along the detach direction
 RETREAT = 0.10  # m, along the depart direction
@@ -39,8 +40,7 @@ TASK_SKILLS = {
 @dataclass
 class Waypoint:
     name: str
-    rotation: np.ndarray
-    position: np.ndarray
+    pose: pin.SE3  # the robot's tool frame in the base frame
     hand: str  # "open" | "closed"
     q: np.ndarray | None = None
     ik: object | None = None
@@ -70,103 +70,88 @@ class Plan:
     hand_efforts: dict[str, float] = field(default_factory=dict)
 
 
-def _rot_about(axis: np.ndarray, angle: float) -> np.ndarray:
-    axis = axis / np.linalg.norm(axis)
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
+def _turned(pose: pin.SE3, axis: np.ndarray, centre: np.ndarray, angle: float) -> pin.SE3:
+    """``pose`` turned by ``angle`` rad about the line through ``centre`` along ``axis`` (base frame)."""
+    turn = pin.SE3(rotation_about(axis, angle), np.zeros(3))
+    return pin.SE3(np.eye(3), centre) * turn * pin.SE3(np.eye(3), -centre) * pose
 
 
-def _turn(wp_rot, wp_pos, axis, centre, angle):
-    R = _rot_about(axis, angle)
-    return R @ wp_rot, centre + R @ (wp_pos - centre)
+def _at(pose: pin.SE3, position) -> pin.SE3:
+    """``pose``'s orientation at another position (m)."""
+    return pin.SE3(pose.rotation, np.asarray(position, dtype=float))
 
 
 def manipulation(
     task: str, candidate: GraspCandidate, obj_position: np.ndarray, destination: np.ndarray, base_position: np.ndarray
 ) -> list[SkillStep]:
-    """The steps after GRASP for ``task`` (LfO task names), ending with RELEASE."""
-    R, p, a = candidate.rotation, candidate.position, candidate.approach
+    """The steps after GRASP for ``task`` (LfO task names), ending with RELEASE; positions in m."""
+    grasp, a = candidate.pose, candidate.approach
+    p = grasp.translation
     toward = obj_position[:2] - base_position[:2]
     toward = np.append(toward / (np.linalg.norm(toward) or 1.0), 0.0)
     side = np.cross(UP, toward)
     offset = p - obj_position
     steps: list[SkillStep] = []
-    held_R, held_p = R, p
+    held = grasp
     for skill in TASK_SKILLS[task]:
         if skill == "PICK":
-            held_p = p + LIFT * UP
+            held = _at(grasp, p + LIFT * UP)
             steps.append(
                 SkillStep(
-                    "PICK",
-                    {"detach_direction": UP.tolist(), "distance_m": LIFT},
-                    [Waypoint("lift", R, held_p, "closed")],
+                    "PICK", {"detach_direction": UP.tolist(), "distance_m": LIFT}, [Waypoint("lift", held, "closed")]
                 )
             )
         elif skill == "BRING":
-            target = destination + offset + LIFT * UP
-            steps.append(
-                SkillStep("BRING", {"destination_m": destination.tolist()}, [Waypoint("carry", R, target, "closed")])
-            )
-            held_p = target
+            held = _at(grasp, destination + offset + LIFT * UP)
+            steps.append(SkillStep("BRING", {"destination_m": destination.tolist()}, [Waypoint("carry", held, "closed")]))
         elif skill == "PLACE":
-            above = destination + offset + LIFT * UP
-            down = destination + offset
+            above, held = _at(grasp, destination + offset + LIFT * UP), _at(grasp, destination + offset)
             steps.append(
                 SkillStep(
                     "PLACE",
                     {"attach_direction": (-UP).tolist(), "destination_m": destination.tolist()},
-                    [Waypoint("above destination", R, above, "closed"), Waypoint("lower", R, down, "closed")],
+                    [Waypoint("above destination", above, "closed"), Waypoint("lower", held, "closed")],
                 )
             )
-            held_p = down
         elif skill in ("ROTATE", "POUR"):
             axis = UP if skill == "ROTATE" else side
             centre = obj_position + LIFT * UP
             angles = (math.radians(45), math.radians(90))
-            wps = []
-            for angle in angles:
-                rot, pos = _turn(R, held_p, axis, centre, angle)
-                wps.append(Waypoint(f"{skill.lower()} {math.degrees(angle):.0f} deg", rot, pos, "closed"))
-            steps.append(
-                SkillStep(
-                    "ROTATE",
-                    {
-                        "rotation_axis": axis.tolist(),
-                        "rotation_center_m": centre.tolist(),
-                        "angle_rad": angles[-1],
-                        "pour": skill == "POUR",
-                    },
-                    wps,
-                )
-            )
-            held_R, held_p = wps[-1].rotation, wps[-1].position
+            wps = [
+                Waypoint(f"{skill.lower()} {math.degrees(angle):.0f} deg", _turned(held, axis, centre, angle), "closed")
+                for angle in angles
+            ]
+            params = {
+                "rotation_axis": axis.tolist(),
+                "rotation_center_m": centre.tolist(),
+                "angle_rad": angles[-1],
+                "pour": skill == "POUR",
+            }
+            steps.append(SkillStep("ROTATE", params, wps))
+            held = wps[-1].pose
             if skill == "POUR":  # upright again before letting go
-                held_R, held_p = R, p + LIFT * UP
-                wps.append(Waypoint("upright", held_R, held_p, "closed"))
+                held = _at(grasp, p + LIFT * UP)
+                wps.append(Waypoint("upright", held, "closed"))
         elif skill == "WIPE":
             wps = [
-                Waypoint("wipe +", R, p + WIPE_STROKE * side, "closed"),
-                Waypoint("wipe -", R, p - WIPE_STROKE * side, "closed"),
-                Waypoint("wipe end", R, p, "closed"),
+                Waypoint("wipe +", _at(grasp, p + WIPE_STROKE * side), "closed"),
+                Waypoint("wipe -", _at(grasp, p - WIPE_STROKE * side), "closed"),
+                Waypoint("wipe end", grasp, "closed"),
             ]
             steps.append(SkillStep("WIPE", {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
         elif skill == "OPEN":
-            held_p = p - LIFT * a
+            held = _at(grasp, p - LIFT * a)
             steps.append(
-                SkillStep(
-                    "OPEN",
-                    {"detach_direction": (-a).tolist(), "distance_m": LIFT},
-                    [Waypoint("pull", R, held_p, "closed")],
-                )
+                SkillStep("OPEN", {"detach_direction": (-a).tolist(), "distance_m": LIFT}, [Waypoint("pull", held, "closed")])
             )
-    depart = -(held_R @ R.T @ a)  # back the way the hand came, turned with the hand
+    depart = -(held.rotation @ grasp.rotation.T @ a)  # back the way the hand came, turned with the hand
     steps.append(
         SkillStep(
             "RELEASE",
             {"depart_direction": depart.tolist(), "distance_m": RETREAT},
             [
-                Waypoint("open hand", held_R, held_p, "open"),
-                Waypoint("retreat", held_R, held_p + RETREAT * depart, "open"),
+                Waypoint("open hand", held, "open"),
+                Waypoint("retreat", _at(held, held.translation + RETREAT * depart), "open"),
             ],
         )
     )
@@ -183,26 +168,21 @@ def plan_skill(
     *,
     backend: str = "pinocchio",
     max_candidates: int = 16,
-    ik_budget: float = 0.02,
 ) -> Plan:
     """Plan GRASP + the task's manipulation + RELEASE for ``obj`` placed as in ``scene``."""
     from robots.ik import solve
 
     frame = hand_map.frame
-    if frame is None:
-        raise InputError(f"grasp map {hand_map.source} has no hand frame: it is not a robot-hand map")
-    if frame.link != robot.spec.tool_frame:
+    if frame is None or frame.link != robot.spec.tool_frame:
         raise InputError(
-            f"grasp map {hand_map.source}: hand frame {frame.link!r} is not the robot's tool frame "
-            f"{robot.spec.tool_frame!r}"
+            f"grasp map {hand_map.source}: its hand frame is not robot {robot.name!r}'s tool frame "
+            f"{robot.spec.tool_frame!r} (load it with grasp_map.hand_map.hand_map_for)"
         )
     if task not in TASK_SKILLS:
         raise InputError(f"unknown task {task!r} (known: {', '.join(TASK_SKILLS)})")
     grasp = hand_map[grasp_type]
     base = np.zeros(3)
-    candidates = grasp_candidates(
-        obj, grasp, frame, scene.rotation, scene.position, base_position=base, table_height=scene.table_height
-    )
+    candidates = grasp_candidates(obj, grasp, frame, scene.pose, base_position=base, table_height=scene.table_height)
     hand_open = {j: grasp.pregrasp[j] for j in robot.spec.hand_joints if j in grasp.pregrasp}
     span = next((c.span for c in candidates), 0.05)
     closed = grasp.closed(span)
@@ -242,25 +222,23 @@ def plan_skill(
         closed = grasp.closed(candidate.span)
         hand_closed = {j: closed[j] for j in robot.spec.hand_joints if j in closed}
         grasp_wps = [
-            Waypoint("pre-grasp", candidate.rotation, candidate.pregrasp_position, "open"),
-            Waypoint("grasp", candidate.rotation, candidate.position, "closed"),
+            Waypoint("pre-grasp", candidate.pregrasp, "open"),
+            Waypoint("grasp", candidate.pose, "closed"),
         ]
         steps = [
             SkillStep("GRASP", {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, grasp_wps)
         ]
-        steps += manipulation(task, candidate, scene.position, destination, base)
+        steps += manipulation(task, candidate, scene.pose.translation, destination, base)
         seed, failure = robot.home, None
         for step in steps:
             for wp in step.waypoints:
                 hand = hand_closed if wp.hand == "closed" and wp.name != "pre-grasp" else hand_open
                 result = solve(
                     robot,
-                    wp.position,
-                    quat_from_matrix(wp.rotation),
+                    wp.pose,
                     seed_q=seed,
                     hand=hand,
                     backend=backend,
-                    time_budget=ik_budget,
                     rng=candidate.rank,
                 )
                 wp.q, wp.ik = result.q, result

@@ -18,12 +18,10 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from lfo import __version__
-from lfo.synth.geometry import quat_from_matrix
 from lfo_base.atomic import write_atomic
 from lfo_base.errors import InputError, ValidationError
+from lfo_base.poses import quaternion_wxyz
 from lfo_base.yamlio import dump_yaml, load_package_yaml, load_yaml_file, read_json_file
 
 FORMAT = "lfo-skill-record"
@@ -43,10 +41,10 @@ def sha256_of(path: str | Path) -> str:
     return digest.hexdigest()
 
 
-def _pose(rotation: np.ndarray, position: np.ndarray) -> dict:
+def _pose(pose) -> dict:
     return {
-        "position": [round(float(v), 6) for v in position],
-        "quaternion_wxyz": [round(float(v), 8) for v in quat_from_matrix(rotation)],
+        "position": [round(float(v), 6) for v in pose.translation],
+        "quaternion_wxyz": [round(float(v), 8) for v in quaternion_wxyz(pose)],
     }
 
 
@@ -87,8 +85,8 @@ def build_record(
                     "span_m": round(candidate.span, 6),
                     "approach_direction": _round(candidate.approach),
                     "standoff_m": step.params["standoff_m"],
-                    "pregrasp_pose": _pose(candidate.rotation, candidate.pregrasp_position),
-                    "grasp_pose": _pose(candidate.rotation, candidate.position),
+                    "pregrasp_pose": _pose(candidate.pregrasp),
+                    "grasp_pose": _pose(candidate.pose),
                     "pregrasp_hand": {
                         "joint_names": hand_joints,
                         "positions": _round(plan.hand_open[j] for j in hand_joints),
@@ -105,7 +103,7 @@ def build_record(
         entry["waypoints"] = [
             {
                 "name": wp.name,
-                "pose": _pose(wp.rotation, wp.position),
+                "pose": _pose(wp.pose),
                 "hand": wp.hand,
                 "q": _round(wp.q),
                 "ik": {
@@ -146,7 +144,7 @@ def build_record(
             "key": obj.key,
             "shape": obj.shape,
             "size_m": _round(obj.size),
-            "pose": _pose(scene.rotation, scene.position),
+            "pose": _pose(scene.pose),
             "table_height_m": float(scene.table_height),
         },
         "feasible": bool(plan.feasible),

@@ -20,9 +20,10 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pinocchio as pin
 
-from lfo.synth.geometry import matrix_from_quat
 from lfo_base.errors import InputError, ValidationError
+from lfo_base.poses import make_pose, parse_pose
 from lfo_base.yamlio import load_yaml_file
 
 DEFAULT_POSITION = (0.5, 0.05, 0.0)
@@ -32,54 +33,34 @@ DEFAULT_DESTINATION_OFFSET = (0.0, -0.2, 0.0)
 @dataclass(frozen=True)
 class Scene:
     object: str | None
-    rotation: np.ndarray  # object frame in the base frame
-    position: np.ndarray  # m
+    pose: pin.SE3  # object frame in the robot base frame (m)
     table_height: float
     size_scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
     destination: np.ndarray | None = None
     source: str = "default"
 
-    @property
-    def quaternion_wxyz(self) -> list[float]:
-        from lfo.synth.geometry import quat_from_matrix
-
-        return [float(v) for v in quat_from_matrix(self.rotation)]
-
     def destination_or_default(self) -> np.ndarray:
         if self.destination is not None:
             return self.destination
-        return self.position + np.asarray(DEFAULT_DESTINATION_OFFSET)
+        return self.pose.translation + np.asarray(DEFAULT_DESTINATION_OFFSET)
 
 
 def default_scene() -> Scene:
-    return Scene(None, np.eye(3), np.asarray(DEFAULT_POSITION, dtype=float), DEFAULT_POSITION[2])
+    return Scene(None, make_pose(translation=DEFAULT_POSITION), DEFAULT_POSITION[2])
 
 
-def pose_from_numbers(values, what: str) -> tuple[np.ndarray, np.ndarray]:
-    """(rotation, position) from 3 numbers (upright) or 7 (x y z qw qx qy qz)."""
-    values = [float(v) for v in values]
-    if len(values) not in (3, 7) or not all(math.isfinite(v) for v in values):
-        raise InputError(f"{what}: expected 'x y z' or 'x y z qw qx qy qz' (finite numbers), got {len(values)} values")
-    if len(values) == 3:
-        return np.eye(3), np.asarray(values)
-    q = np.asarray(values[3:])
-    norm = float(np.linalg.norm(q))
-    if abs(norm - 1.0) > 1e-3:
-        raise InputError(f"{what}: quaternion (w, x, y, z) has norm {norm:.6g}, not 1")
-    return matrix_from_quat(q / norm), np.asarray(values[:3])
-
-
-def parse_pose_text(text: str, what: str = "--object-pose") -> tuple[np.ndarray, np.ndarray]:
+def parse_pose_text(text: str, what: str = "--object-pose") -> pin.SE3:
+    """A pose from the command line: 'x y z' or 'x y z qw qx qy qz' (m; commas allowed)."""
     try:
         values = [float(v) for v in text.replace(",", " ").split()]
     except ValueError:
         raise InputError(f"{what}: {text!r} is not a list of numbers") from None
-    return pose_from_numbers(values, what)
+    return parse_pose(values, what)
 
 
 def scene_from_pose(text: str) -> Scene:
-    rotation, position = parse_pose_text(text)
-    return Scene(None, rotation, position, float(position[2]), source="--object-pose")
+    pose = parse_pose_text(text)
+    return Scene(None, pose, float(pose.translation[2]), source="--object-pose")
 
 
 def load_scene(path: str) -> Scene:
@@ -97,10 +78,9 @@ def parse_scene(data: Any, path: str) -> Scene:
         raise ValidationError(path, None, "pose", "is missing ([x, y, z] or [x, y, z, qw, qx, qy, qz])")
     if not isinstance(data["pose"], list):
         raise ValidationError(path, None, "pose", "must be a list of numbers")
-    try:
-        rotation, position = pose_from_numbers(data["pose"], f"{path}, field 'pose'")
-    except (TypeError, ValueError):
-        raise ValidationError(path, None, "pose", "must be a list of numbers") from None
+    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in data["pose"]):
+        raise ValidationError(path, None, "pose", "must be a list of numbers")
+    pose = parse_pose(data["pose"], f"{path}, field 'pose'")
     scale = data.get("size_scale", [1.0, 1.0, 1.0])
     if not (
         isinstance(scale, list)
@@ -108,7 +88,7 @@ def parse_scene(data: Any, path: str) -> Scene:
         and all(isinstance(v, (int, float)) and 0.2 <= v <= 5 for v in scale)
     ):
         raise ValidationError(path, None, "size_scale", "must be three factors in [0.2, 5]")
-    table = data.get("table_height", float(position[2]))
+    table = data.get("table_height", float(pose.translation[2]))
     if not isinstance(table, (int, float)) or not math.isfinite(table):
         raise ValidationError(path, None, "table_height", "must be a number (m)")
     destination = data.get("destination")
@@ -123,4 +103,4 @@ def parse_scene(data: Any, path: str) -> Scene:
     obj = data.get("object")
     if obj is not None and not isinstance(obj, str):
         raise ValidationError(path, None, "object", "must be an object name")
-    return Scene(obj, rotation, position, float(table), tuple(float(v) for v in scale), destination, path)
+    return Scene(obj, pose, float(table), tuple(float(v) for v in scale), destination, path)

@@ -72,7 +72,7 @@ class Teacher:
     ) -> Teaching:
         """Parse, recognise (unless ``grasp_type`` is given), plan and build the record."""
         from grasp_map.catalog import default_catalog
-        from grasp_map.hand_map import shipped_hand_map
+        from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
         from lfo.recognition.images import load_image
         from lfo.recognition.recognize import fuse_one
@@ -117,7 +117,7 @@ class Teacher:
         if parsed.laterality == "left":
             flags.append("the instruction asks for the left hand; the sample robots have one (right) hand")
         robot = load_robot(robot_name)
-        hand_map = shipped_hand_map(robot.spec.hand)
+        hand_map = hand_map_for(robot)
         t = time.perf_counter()
         plan = plan_skill(robot, hand_map, obj, scene, chosen, parsed.task, backend=self.backend)
         timings.planning = time.perf_counter() - t

@@ -8,8 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from lfo.synth.geometry import euler_matrix
-
 
 def _sphere(points: np.ndarray, centre, radius: float) -> np.ndarray:
     return np.linalg.norm(points - np.asarray(centre), axis=1) - radius
@@ -49,7 +47,7 @@ def part_distance(part, points: np.ndarray) -> np.ndarray:
         radial = np.linalg.norm(rel - along[:, None] * axis, axis=1)
         d = np.stack([radial - part.radius, np.abs(along) - half], axis=1)
         return np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
-    local = (points - np.asarray(part.pos)) @ euler_matrix(part.euler)
+    local = (points - np.asarray(part.pos)) @ part.rotation
     if part.kind == "box":
         return _box(local, part.half)
     return _ellipsoid(local, part.half)

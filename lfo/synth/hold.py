@@ -14,11 +14,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
 from grasp_map.catalog import Grip, ObjectSpec
+from grasp_map.grip_pose import object_in_hand
 from grasp_map.hand_map import GraspPosture
 from lfo.synth.contact import object_distance
-from lfo.synth.scene import FINGER_JOINTS, SEGMENT_OF_JOINT, WRIST_JOINTS, HandFrame, HandScene
+from lfo.synth.scene import FINGER_JOINTS, SEGMENT_OF_JOINT, WRIST_JOINTS, HandScene
 
 SKIN = 0.0085  # m from a finger's bone axis to its skin
 OVERSHOOT = 0.35  # fingers may close this fraction further than the map's posture
@@ -31,48 +33,31 @@ class Hold:
     """A closed posture (rad; wrist joints excluded) and the object's pose in the hand base frame."""
 
     posture: dict[str, float]
-    rotation: np.ndarray  # object frame -> hand base frame
-    position: np.ndarray  # object origin in the hand base frame (m)
+    object_in_base: pin.SE3  # object frame in the hand base body's frame (m)
     contact_error: float  # mean gap between the fingers that should touch and the object (m)
 
 
-def grip_rotation(frame: HandFrame, grip: Grip, grasp: GraspPosture) -> np.ndarray:
-    """World rotation of the object: the grip axis across the palm (turned by the grasp's
-    ``object_tilt`` toward the fingers), the approach along the palm normal or the fingers."""
-    tilt = np.radians(grasp.object_tilt)
-    across = np.cos(tilt) * frame.across + np.sin(tilt) * frame.fingers
-    reach = frame.fingers if grasp.object_approach == "fingers" else frame.normal
-    reach = reach - reach.dot(across) * across
-    reach /= np.linalg.norm(reach)
-    obj = np.column_stack([grip.axis, grip.approach, np.cross(grip.axis, grip.approach)])
-    hand = np.column_stack([across, reach, np.cross(across, reach)])
-    return hand @ obj.T
+def _placed(scene: HandScene, posture: dict[str, float], grip: Grip, grasp: GraspPosture) -> pin.SE3:
+    """World pose of the object held by ``grip`` at ``posture``: its contact surface on the palm,
+    or its centre between the thumb and finger pads (see :mod:`grasp_map.grip_pose`)."""
+    frame = scene.pose(posture)
+    pads = frame.palm
+    if grasp.contact == "pads":
+        pads = np.mean([frame.tips[f] for f in grasp.fingers if f != "thumb"], axis=0)
+        if "thumb" in grasp.fingers:
+            pads = 0.5 * (pads + frame.tips["thumb"])
+    return object_in_hand(grip, grasp, frame.axes(pads))
 
 
-def grip_position(frame: HandFrame, grip: Grip, rotation: np.ndarray, grasp: GraspPosture) -> np.ndarray:
-    """World position of the object origin so that the grip sits at the hand's grasp point:
-    its contact surface on the palm, or its centre between thumb and finger pads."""
-    dx, dy, dz = grasp.object_offset
-    shift = dx * frame.fingers + dy * frame.across + dz * frame.normal
-    if grasp.contact == "palm":
-        surface = np.asarray(grip.center) - np.asarray(grip.approach) * grip.depth / 2
-        return frame.palm + shift - rotation @ surface
-    pads = [frame.tips[f] for f in grasp.fingers if f != "thumb"]
-    point = np.mean(pads, axis=0)
-    if "thumb" in grasp.fingers:
-        point = 0.5 * (point + frame.tips["thumb"])
-    return point + shift - rotation @ np.asarray(grip.center)
-
-
-def _segment_clearance(points: np.ndarray, parts, rotation, position) -> np.ndarray:
-    """(3,) smallest clearance (m) of each finger segment to the object (negative: touching)."""
+def _segment_clearance(points: np.ndarray, parts, pose: pin.SE3) -> np.ndarray:
+    """(3,) smallest clearance (m) of each finger segment to the object at ``pose`` (negative: touching)."""
     starts, ends = points[:-1], points[1:]
     samples = starts[:, None, :] + _ALONG[None, :, None] * (ends - starts)[:, None, :]
-    local = (samples.reshape(-1, 3) - position) @ rotation
+    local = (samples.reshape(-1, 3) - pose.translation) @ pose.rotation
     return (object_distance(parts, local) - SKIN).reshape(3, len(_ALONG)).min(axis=1)
 
 
-def _close_finger(scene: HandScene, finger: str, start, closed, goal, parts, rotation, position):
+def _close_finger(scene: HandScene, finger: str, start, closed, goal, parts, pose: pin.SE3):
     """Joint values after closing one finger from ``start`` toward ``goal`` onto the object, and
     the tip's remaining gap (m). A finger that starts inside the object (a big object pressed
     into the thenar) keeps the map's ``closed`` posture."""
@@ -86,7 +71,7 @@ def _close_finger(scene: HandScene, finger: str, start, closed, goal, parts, rot
     for _ in range(STEPS):
         trial = q + np.where(moving, step, 0.0)
         scene.set_joints(joints, trial)
-        clearance = _segment_clearance(scene.finger_points(finger), parts, rotation, position)
+        clearance = _segment_clearance(scene.finger_points(finger), parts, pose)
         touching = first + np.flatnonzero(clearance[first:] <= 0)
         if touching.size:
             if np.all(q == start):
@@ -99,32 +84,24 @@ def _close_finger(scene: HandScene, finger: str, start, closed, goal, parts, rot
         if not moving.any():
             break
     scene.set_joints(joints, q)
-    return q, max(0.0, float(_segment_clearance(scene.finger_points(finger), parts, rotation, position)[-1]))
+    return q, max(0.0, float(_segment_clearance(scene.finger_points(finger), parts, pose)[-1]))
 
 
 def compute_hold(scene: HandScene, grasp: GraspPosture, obj: ObjectSpec, grip: Grip) -> Hold:
     """Close the hand of ``scene`` onto ``obj`` held by ``grip`` in ``grasp``."""
     closed = {j: v for j, v in scene.clamp(grasp.closed(grip.span)).items() if j not in WRIST_JOINTS}
     opened = {j: v for j, v in scene.clamp(grasp.pregrasp).items() if j not in WRIST_JOINTS}
-    frame = scene.pose(closed)
-    rotation = grip_rotation(frame, grip, grasp)
-    position = grip_position(frame, grip, rotation, grasp)
-    posture, gaps = _close_hand(scene, grasp, obj, closed, opened, rotation, position)
+    placed = _placed(scene, closed, grip, grasp)
+    posture, gaps = _close_hand(scene, grasp, obj, closed, opened, placed)
     if grasp.contact == "pads":
         # Re-centre the object between where the pads ended up, and close once more.
-        position = grip_position(scene.pose(posture), grip, rotation, grasp)
-        posture, gaps = _close_hand(scene, grasp, obj, closed, opened, rotation, position)
+        placed = _placed(scene, posture, grip, grasp)
+        posture, gaps = _close_hand(scene, grasp, obj, closed, opened, placed)
     scene.pose(posture)
-    base_rot, base_pos = scene.base_pose()
-    return Hold(
-        posture=posture,
-        rotation=base_rot.T @ rotation,
-        position=base_rot.T @ (position - base_pos),
-        contact_error=float(np.mean(gaps)) if gaps else 0.0,
-    )
+    return Hold(posture, scene.base_pose().inverse() * placed, float(np.mean(gaps)) if gaps else 0.0)
 
 
-def _close_hand(scene, grasp, obj, closed, opened, rotation, position):
+def _close_hand(scene, grasp, obj, closed, opened, placed: pin.SE3):
     """Every finger closed onto the object: (posture, gaps of the fingers that should touch)."""
     posture = dict(closed)
     gaps = []
@@ -140,13 +117,12 @@ def _close_hand(scene, grasp, obj, closed, opened, rotation, position):
             # grasps the thumb wraps the far side of the object, which a closing path from the
             # open hand cannot reach without passing through it: it keeps the map's posture too.
             continue
-        values, gap = _close_finger(scene, finger, start, goal, far, obj.parts, rotation, position)
+        values, gap = _close_finger(scene, finger, start, goal, far, obj.parts, placed)
         posture.update(zip(joints, map(float, values), strict=True))
         gaps.append(gap)
     return posture, gaps
 
 
-def object_pose(scene: HandScene, hold: Hold) -> tuple[np.ndarray, np.ndarray]:
-    """World rotation and position of the held object at the scene's current posture."""
-    base_rot, base_pos = scene.base_pose()
-    return base_rot @ hold.rotation, base_pos + base_rot @ hold.position
+def object_pose(scene: HandScene, hold: Hold) -> pin.SE3:
+    """World pose of the held object at the scene's current posture."""
+    return scene.base_pose() * hold.object_in_base

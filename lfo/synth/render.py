@@ -41,12 +41,12 @@ class GraspRenderer:
         hold, obj, grip = self.hold(item.object, item.grasp, look.scale)
         posture = {j: v + p.finger_noise.get(j, 0.0) for j, v in hold.posture.items()}
         frame = self.scene.pose(self.scene.clamp({**posture, **p.wrist}))
-        rotation, position = object_pose(self.scene, hold)
+        placed = object_pose(self.scene, hold)
         if spec.object:
-            self.scene.show_object(obj.parts, rotation, position, look.colours, look.textures)
+            self.scene.show_object(obj.parts, placed, look.colours, look.textures)
         else:
             self.scene.show_object(None)
-        grip_centre = position + rotation @ np.asarray(grip.center)
+        grip_centre = placed.act(np.asarray(grip.center, dtype=float))
         return self.scene.render(
             _view(frame, grip_centre, p),
             _lighting(p),

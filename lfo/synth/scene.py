@@ -11,16 +11,17 @@ model's 39 muscles are ignored).
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
-from lfo.synth.geometry import part_placement, quat_from_matrix, z_to
+from grasp_map.grip_pose import HandAxes
 from lfo.synth.textures import NAMES as TEXTURES
 from lfo.synth.textures import texture
 from lfo_base.gl import select_backend
-from lfo_base.mj import import_mujoco
+from lfo_base.mj import import_mujoco, mujoco_warnings_ignored
+from lfo_base.poses import quaternion_wxyz, rotation_z_to
 
 OBJECT_SLOTS = 10
 SKIN_GROUP = 4
@@ -73,6 +74,10 @@ class HandFrame:
     tips: dict[str, np.ndarray]
     forearm: np.ndarray  # unit vector from elbow to wrist
 
+    def axes(self, pads: np.ndarray) -> HandAxes:
+        """The hand's grasp geometry in the world, with the pinch point ``pads`` (m)."""
+        return HandAxes(self.palm, pads, self.normal, self.fingers, self.across)
+
 
 @dataclass(frozen=True)
 class View:
@@ -101,14 +106,8 @@ class HandScene:
         import myo_sim
 
         self._mj = mujoco
-        previous = mujoco.get_mju_user_warning()
-        mujoco.set_mju_user_warning(lambda text: None)  # myo-sim attaches specs without a prefix
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                spec = myo_sim.load_spec("myohand")
-        finally:
-            mujoco.set_mju_user_warning(previous)
+        with mujoco_warnings_ignored():  # myo-sim attaches specs without a prefix
+            spec = myo_sim.load_spec("myohand")
         shown = {b.name for b in _subtree(spec.body(_SHOWN_ROOT))} | {"ulna_r"}
         for geom in spec.geoms:
             if geom.parent.name not in shown or geom.group != SKIN_GROUP:
@@ -148,8 +147,7 @@ class HandScene:
         )
         spec.visual.global_.offwidth = max(size, 64)
         spec.visual.global_.offheight = max(size, 64)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # myo-sim attaches specs without a prefix
+        with mujoco_warnings_ignored():  # myo-sim attaches specs without a prefix
             self.model = model = spec.compile()
         self.data = mujoco.MjData(model)
         self.size = size
@@ -224,9 +222,9 @@ class HandScene:
         d = self.data
         return np.vstack([d.xpos[self._finger_bodies[finger]], d.site_xpos[self._tips[finger]]])
 
-    def base_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """World rotation (3x3) and position (m) of the hand base body."""
-        return self.data.xmat[self._base].reshape(3, 3).copy(), self.data.xpos[self._base].copy()
+    def base_pose(self) -> pin.SE3:
+        """World pose of the hand base body (m)."""
+        return pin.SE3(self.data.xmat[self._base].reshape(3, 3).copy(), self.data.xpos[self._base].copy())
 
     def frame(self) -> HandFrame:
         d = self.data
@@ -242,9 +240,9 @@ class HandScene:
         return HandFrame(palm, normal, fingers, across, tips, forearm)
 
     # -- object --------------------------------------------------------------------
-    def show_object(self, parts, rotation=None, position=None, colours=None, textures=None) -> None:
+    def show_object(self, parts, pose: pin.SE3 | None = None, colours=None, textures=None) -> None:
         """Show the stand-in ``parts`` (see :class:`grasp_map.catalog.Part`) with the object frame
-        at ``position`` (m) and ``rotation`` (3x3) in the world; ``parts=None`` hides the object.
+        at ``pose`` in the world; ``parts=None`` hides the object.
         ``colours``/``textures`` map a part role to rgb in [0, 1] / a texture name."""
         mj, m = self._mj, self.model
         parts = list(parts or [])
@@ -256,20 +254,20 @@ class HandScene:
                 continue
             part = parts[i]
             m.geom_group[geom] = SHOWN_GROUP
-            size, pos, rot = part_placement(part)
+            size, placement = part.placement()
             kind = getattr(mj.mjtGeom, f"mjGEOM_{part.kind.upper()}")
             m.geom_type[geom] = kind
             m.geom_size[geom] = size
-            m.geom_pos[geom] = pos
-            m.geom_quat[geom] = quat_from_matrix(rot)
+            m.geom_pos[geom] = placement.translation
+            m.geom_quat[geom] = quaternion_wxyz(placement)
             m.geom_rbound[geom] = float(np.linalg.norm(size)) + 0.01
             mat = self._slot_mats[i]
             rgb = (colours or {}).get(part.role, (0.7, 0.7, 0.7))
             m.mat_rgba[mat] = [*rgb, part.alpha]
             m.mat_texid[mat, mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[(textures or {}).get(part.role, "plain")]
         if parts:
-            self.data.mocap_pos[self._object_mocap] = position
-            self.data.mocap_quat[self._object_mocap] = quat_from_matrix(rotation)
+            self.data.mocap_pos[self._object_mocap] = pose.translation
+            self.data.mocap_quat[self._object_mocap] = quaternion_wxyz(pose)
         else:
             self.data.mocap_pos[self._object_mocap] = [0.0, 0.0, -10.0]
 
@@ -292,7 +290,7 @@ class HandScene:
         az, el = math.radians(view.azimuth), math.radians(view.elevation)
         forward = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
         d.mocap_pos[self._back_mocap] = np.asarray(view.lookat) + forward * 0.6
-        d.mocap_quat[self._back_mocap] = quat_from_matrix(z_to(-forward))
+        d.mocap_quat[self._back_mocap] = quaternion_wxyz(rotation_z_to(-forward))
         colour, tex = backdrop
         m.mat_rgba[self._back_mat] = [*colour, 1.0]
         m.mat_texid[self._back_mat, mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[tex]

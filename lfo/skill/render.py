@@ -7,15 +7,16 @@ MuJoCo cannot read), on a table, with the object's primitives at their pose.
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 
-from lfo.synth.geometry import part_placement, quat_from_matrix
 from lfo_base.mj import import_mujoco
+from lfo_base.poses import quaternion_wxyz
 
 TABLE_SIZE = (0.5, 0.6, 0.02)  # half sizes (m)
 
 
 class RobotRenderer:
-    def __init__(self, robot, obj, object_rotation, object_position, table_height: float, size: int = 320):
+    def __init__(self, robot, obj, object_pose: pin.SE3, table_height: float, size: int = 320):
         from lfo_base.gl import select_backend
 
         select_backend()
@@ -34,7 +35,7 @@ class RobotRenderer:
             type=mujoco.mjtGeom.mjGEOM_BOX,
             size=list(TABLE_SIZE),
             material="lfo_table",
-            pos=[float(object_position[0]), float(object_position[1]), table_height - TABLE_SIZE[2]],
+            pos=[*object_pose.translation[:2].tolist(), table_height - TABLE_SIZE[2]],
             contype=0,
             conaffinity=0,
         )
@@ -47,9 +48,7 @@ class RobotRenderer:
             conaffinity=0,
         )
         body = world.add_body(
-            name="lfo_object",
-            pos=list(map(float, object_position)),
-            quat=list(map(float, quat_from_matrix(object_rotation))),
+            name="lfo_object", pos=object_pose.translation.tolist(), quat=quaternion_wxyz(object_pose).tolist()
         )
         for part in obj.parts:
             kind, kwargs = _geom(part, mujoco)
@@ -68,7 +67,7 @@ class RobotRenderer:
         self.renderer = mujoco.Renderer(self.model, size, size)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.camera.lookat[:] = [float(object_position[0]) * 0.6, float(object_position[1]) * 0.6, table_height + 0.25]
+        self.camera.lookat[:] = [*(0.6 * object_pose.translation[:2]).tolist(), table_height + 0.25]
         self.camera.distance, self.camera.azimuth, self.camera.elevation = 1.6, -140.0, -22.0
         self._mj = mujoco
 
@@ -86,9 +85,9 @@ class RobotRenderer:
 
 
 def _geom(part, mujoco):
-    size, pos, rot = part_placement(part)
+    size, placement = part.placement()
     kind = getattr(mujoco.mjtGeom, f"mjGEOM_{part.kind.upper()}")
-    return kind, {"size": size, "pos": list(pos), "quat": list(quat_from_matrix(rot))}
+    return kind, {"size": size, "pos": placement.translation.tolist(), "quat": quaternion_wxyz(placement).tolist()}
 
 
 def render_record(record: dict, out, size: int = 320):
@@ -103,10 +102,10 @@ def render_record(record: dict, out, size: int = 320):
     from PIL import Image, ImageDraw
 
     from grasp_map.catalog import default_catalog
-    from lfo.skill.scene import pose_from_numbers
     from lfo.skill.teach import generic_object
     from lfo_base.atomic import write_atomic
     from lfo_base.errors import InputError
+    from lfo_base.poses import pose_from_wxyz
     from robots.model import load_robot
 
     robot = load_robot(record["robot"]["name"])
@@ -114,12 +113,12 @@ def render_record(record: dict, out, size: int = 320):
     catalog = default_catalog()
     obj = catalog[obj_info["key"]] if obj_info["key"] in catalog else generic_object(obj_info["key"])
     pose = obj_info["pose"]
-    rotation, position = pose_from_numbers(pose["position"] + pose["quaternion_wxyz"], "object pose")
+    object_pose = pose_from_wxyz(pose["position"], pose["quaternion_wxyz"])
     grasp = next((s for s in record["skills"] if s["skill"] == "GRASP"), None)
     if grasp is None:
         raise InputError("the record has no feasible grasp to render")
     waypoints = grasp["waypoints"] + [record["skills"][-1]["waypoints"][0]]
-    renderer = RobotRenderer(robot, obj, rotation, position, obj_info["table_height_m"], size)
+    renderer = RobotRenderer(robot, obj, object_pose, obj_info["table_height_m"], size)
     try:
         panels = []
         for wp in waypoints:

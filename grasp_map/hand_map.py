@@ -39,94 +39,130 @@ surface starting from that posture. Validation errors name the file, entry and f
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
+from pydantic import Field, StrictStr, ValidationInfo, model_validator
 
 from lfo_base.errors import NotFoundError, ValidationError
+from lfo_base.models import FileModel, Name, NonNegative, Number, Positive, UnitVec3, Vec3, field_error, parse_model
 from lfo_base.yamlio import load_package_yaml, load_yaml_file
 
 FINGERS = ("thumb", "index", "middle", "ring", "little")
 CONTACTS = ("palm", "pads")
-_GRASP_FIELDS = {
-    "contact",
-    "object_offset",
-    "object_tilt",
-    "object_approach",
-    "fingers",
-    "aperture",
-    "grasp",
-    "grasp_wide",
-    "pregrasp",
-    "efforts",
-    "variation",
-    "wrist",
-    "approximated",
-    "notes",
-}
+Finger = Literal["thumb", "index", "middle", "ring", "little"]
+JointValue = Annotated[Number, Field(ge=-1e3, le=1e3)]  # rad or m
+Span = Annotated[Number, Field(ge=0, lt=1)]  # m
+Posture = dict[Name, JointValue]
 
 
-@dataclass(frozen=True)
-class GraspPosture:
-    """How one hand performs one grasp type."""
+class GraspPosture(FileModel):
+    """How one hand performs one grasp type. After loading, ``grasp``, ``grasp_wide`` and
+    ``pregrasp`` are whole postures (the map's ``rest`` filled in)."""
 
-    grasp_type: str
-    contact: str
-    fingers: tuple[str, ...]
-    aperture: tuple[float, float]
-    grasp: dict[str, float]
-    grasp_wide: dict[str, float]
-    pregrasp: dict[str, float]
-    efforts: dict[str, float] = field(default_factory=dict)
-    variation: dict[str, float] = field(default_factory=dict)
-    wrist: dict[str, tuple[float, float]] = field(default_factory=dict)
-    approximated: str | None = None
-    object_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    object_tilt: float = 0.0
-    object_approach: str = "normal"
+    contact: Literal["palm", "pads"]
+    fingers: Annotated[list[Finger], Field(min_length=1)]
+    aperture: tuple[Span, Span]
+    grasp: Posture
+    grasp_wide: Posture = {}
+    pregrasp: Posture = {}
+    efforts: dict[Name, Positive] = {}  # N (prismatic joints) or N m (revolute joints)
+    variation: dict[Name, NonNegative] = {}
+    wrist: dict[Name, tuple[Number, Number]] = {}
+    approximated: StrictStr | None = None
+    object_offset: tuple[Number, Number, Number] = (0.0, 0.0, 0.0)
+    object_tilt: Annotated[Number, Field(ge=-90, le=90)] = 0.0
+    object_approach: Literal["normal", "fingers"] = "normal"
+    notes: StrictStr | None = None
+    grasp_type: str = Field(default="", exclude=True)  # the canonical id: the key under ``grasps``
+
+    @model_validator(mode="after")
+    def _ranges(self) -> GraspPosture:
+        if self.aperture[0] > self.aperture[1]:
+            raise field_error("aperture", f"{list(self.aperture)} must be [small, large] spans in m, small <= large")
+        for joint, (lo, hi) in self.wrist.items():
+            if lo > hi:
+                raise field_error(("wrist", joint), f"[{lo:g}, {hi:g}] must be [low, high]")
+        if any(abs(v) >= 0.5 for v in self.object_offset):
+            raise field_error("object_offset", "must be three offsets in metres, each below 0.5")
+        return self
 
     def closed(self, span: float) -> dict[str, float]:
-        """Closed posture for an object of ``span`` metres (interpolated, clamped)."""
+        """Closed posture for an object of ``span`` metres (interpolated between the two spans, clamped)."""
         lo, hi = self.aperture
         t = 0.0 if hi <= lo else min(1.0, max(0.0, (span - lo) / (hi - lo)))
         return {j: (1 - t) * self.grasp[j] + t * self.grasp_wide[j] for j in self.grasp}
 
 
-@dataclass(frozen=True)
-class HandFrameSpec:
+class HandFrameSpec(FileModel):
     """Where a robot hand's grasp frame is: a link of the robot and, in that link's
     coordinates, the palm surface point, the unit axes out of the palm, toward the
-    fingertips and toward the thumb side, the pinch point between the pads (m), and the
-    widest object span the hand can close on (m)."""
+    fingertips and toward the thumb side, the pinch point between the pads (m, default:
+    the palm point), and the widest object span the hand can close on (m)."""
 
-    link: str
-    palm: tuple[float, float, float]
-    normal: tuple[float, float, float]
-    fingers: tuple[float, float, float]
-    across: tuple[float, float, float]
-    pads: tuple[float, float, float]
-    max_aperture: float
+    link: Name
+    palm: Vec3 = (0.0, 0.0, 0.0)
+    normal: UnitVec3
+    fingers: UnitVec3
+    across: UnitVec3
+    pads: Vec3 | None = None
+    max_aperture: Annotated[Number, Field(gt=0, lt=1)] = 0.1
+
+    @model_validator(mode="after")
+    def _perpendicular(self) -> HandFrameSpec:
+        if abs(float(np.dot(self.normal, self.across))) > 1e-6:
+            raise field_error("across", "must be perpendicular to the palm normal")
+        return self if self.pads is not None else self.model_copy(update={"pads": self.palm})
 
     def axes(self):
         """The frame's :class:`grasp_map.grip_pose.HandAxes`, in the link's coordinates."""
         from grasp_map.grip_pose import HandAxes
 
-        return HandAxes(*(np.asarray(v, dtype=float) for v in (self.palm, self.pads, self.normal, self.fingers, self.across)))
+        vectors = (self.palm, self.pads, self.normal, self.fingers, self.across)
+        return HandAxes(*(np.asarray(v, dtype=float) for v in vectors))
 
 
-@dataclass(frozen=True)
-class HandMap:
-    hand: str
-    joints: tuple[str, ...]
-    tips: dict[str, str]
-    rest: dict[str, float]
-    variation: float
-    grasps: dict[str, GraspPosture]
-    source: str
+class HandMap(FileModel):
+    """A grasp map file (``format: lfo-grasp-map``); see the module docstring."""
+
+    format: Literal["lfo-grasp-map"]
+    version: Literal[1]
+    hand: Name
+    joints: Annotated[list[Name], Field(min_length=1)]
+    tips: dict[Finger, Name] = {}
     frame: HandFrameSpec | None = None
+    rest: Posture = {}
+    variation: Annotated[Number, Field(ge=0, lt=0.5)] = 0.0
+    grasps: Annotated[dict[Name, GraspPosture], Field(min_length=1)]
+    source: str = Field(default="", exclude=True)
+
+    @model_validator(mode="after")
+    def _resolve(self, info: ValidationInfo) -> HandMap:
+        """Grasp types by their canonical ids, postures checked against ``joints`` and filled in."""
+        from grasp_map.taxonomy import default_taxonomy
+
+        taxonomy = (info.context or {}).get("taxonomy") or default_taxonomy()
+        joints = set(self.joints)
+        if len(joints) != len(self.joints):
+            raise field_error("joints", "lists a joint twice")
+        _known_joints(self.rest, joints, ("rest",))
+        rest = {j: self.rest.get(j, 0.0) for j in self.joints}
+        grasps = {}
+        for name, posture in self.grasps.items():
+            gid = taxonomy.find(name)
+            if gid is None:
+                raise field_error(("grasps", name), "is not a known grasp type")
+            if gid in grasps:
+                raise field_error(("grasps", name), f"names {gid!r} a second time")
+            for part in ("grasp", "grasp_wide", "pregrasp", "efforts", "variation", "wrist"):
+                _known_joints(getattr(posture, part), joints, ("grasps", name, part))
+            closed = {**rest, **posture.grasp}
+            filled = {"grasp": closed, "grasp_wide": {**closed, **posture.grasp_wide}}
+            filled.update(pregrasp={**rest, **posture.pregrasp}, grasp_type=gid)
+            grasps[gid] = posture.model_copy(update=filled)
+        return self.model_copy(update={"rest": rest, "grasps": grasps})
 
     def __getitem__(self, grasp_type: str) -> GraspPosture:
         try:
@@ -137,148 +173,16 @@ class HandMap:
             ) from None
 
 
+def _known_joints(values: dict, joints: set[str], where: tuple) -> None:
+    for joint in values:
+        if joint not in joints:
+            raise field_error((*where, joint), "is not one of the map's joints")
+
+
 def parse_hand_map(data: Any, source: str, taxonomy=None) -> HandMap:
-    from grasp_map.taxonomy import default_taxonomy
-
-    taxonomy = taxonomy or default_taxonomy()
-    if not isinstance(data, dict):
-        raise ValidationError(source, None, None, "expected a mapping")
-    if data.get("format") != "lfo-grasp-map":
-        raise ValidationError(source, None, "format", f"is {data.get('format')!r}, expected 'lfo-grasp-map'")
-    hand = data.get("hand")
-    if not isinstance(hand, str) or not hand:
-        raise ValidationError(source, None, "hand", "must name the hand")
-    joints = data.get("joints")
-    if not isinstance(joints, list) or not joints or not all(isinstance(j, str) for j in joints):
-        raise ValidationError(source, None, "joints", "must be a non-empty list of joint names")
-    joints = tuple(joints)
-    tips = data.get("tips") or {}
-    if not isinstance(tips, dict) or any(f not in FINGERS for f in tips):
-        raise ValidationError(source, None, "tips", f"must map fingers {list(FINGERS)} to frame names")
-    rest = _posture(data.get("rest") or {}, joints, source, None, "rest", complete=False)
-    rest = {j: rest.get(j, 0.0) for j in joints}
-    variation = data.get("variation", 0.0)
-    if not isinstance(variation, (int, float)) or not 0 <= variation < 0.5:
-        raise ValidationError(source, None, "variation", "must be a std in radians (or m) in [0, 0.5)")
-    raw_grasps = data.get("grasps")
-    if not isinstance(raw_grasps, dict) or not raw_grasps:
-        raise ValidationError(source, None, "grasps", "must map grasp types to postures")
-    grasps = {}
-    for name, raw in raw_grasps.items():
-        gid = taxonomy.find(str(name))
-        if gid is None:
-            raise ValidationError(source, str(name), None, "is not a known grasp type")
-        grasps[gid] = _parse_grasp(gid, raw, joints, rest, tips, source)
-    frame = _parse_frame(data["frame"], source) if data.get("frame") is not None else None
-    return HandMap(hand, joints, dict(tips), rest, float(variation), grasps, source, frame)
-
-
-def _parse_frame(raw: Any, source: str) -> HandFrameSpec:
-    import math
-
-    if not isinstance(raw, dict) or not isinstance(raw.get("link"), str):
-        raise ValidationError(source, None, "frame", "must be a mapping with the hand frame's 'link'")
-
-    def vec(key: str, unit: bool, default=None):
-        value = raw.get(key, default)
-        ok = isinstance(value, list) and len(value) == 3 and all(isinstance(v, (int, float)) for v in value)
-        if not ok:
-            raise ValidationError(source, None, f"frame.{key}", "must be three numbers")
-        if unit:
-            norm = math.sqrt(sum(v * v for v in value))
-            if abs(norm - 1.0) > 1e-6:
-                raise ValidationError(source, None, f"frame.{key}", f"must be a unit vector (norm {norm:.4f})")
-        return tuple(float(v) for v in value)
-
-    normal, fingers, across = vec("normal", True), vec("fingers", True), vec("across", True)
-    if abs(sum(a * b for a, b in zip(normal, across, strict=True))) > 1e-6:
-        raise ValidationError(source, None, "frame.across", "must be perpendicular to the palm normal")
-    palm = vec("palm", False, [0.0, 0.0, 0.0])
-    aperture = raw.get("max_aperture", 0.1)
-    if not isinstance(aperture, (int, float)) or not 0 < aperture < 1:
-        raise ValidationError(source, None, "frame.max_aperture", "must be a span in metres in (0, 1)")
-    return HandFrameSpec(raw["link"], palm, normal, fingers, across, vec("pads", False, list(palm)), float(aperture))
-
-
-def _parse_grasp(gid: str, raw: Any, joints, rest, tips, source: str) -> GraspPosture:
-    if not isinstance(raw, dict):
-        raise ValidationError(source, gid, None, "must be a mapping")
-    unknown = sorted(set(raw) - _GRASP_FIELDS)
-    if unknown:
-        raise ValidationError(source, gid, unknown[0], "is not a field of a grasp posture")
-    contact = raw.get("contact")
-    if contact not in CONTACTS:
-        raise ValidationError(source, gid, "contact", f"is {contact!r}, expected one of {list(CONTACTS)}")
-    fingers = raw.get("fingers") or []
-    if not isinstance(fingers, list) or not fingers or any(f not in FINGERS for f in fingers):
-        raise ValidationError(source, gid, "fingers", f"must be a non-empty list of {list(FINGERS)}")
-    aperture = raw.get("aperture")
-    if (
-        not isinstance(aperture, list)
-        or len(aperture) != 2
-        or not all(isinstance(a, (int, float)) and 0 <= a < 1 for a in aperture)
-        or aperture[0] > aperture[1]
-    ):
-        raise ValidationError(source, gid, "aperture", "must be [small, large] object spans in metres, small <= large")
-    if "grasp" not in raw:
-        raise ValidationError(source, gid, "grasp", "is missing")
-    grasp = {**rest, **_posture(raw["grasp"], joints, source, gid, "grasp")}
-    wide = {**grasp, **_posture(raw.get("grasp_wide") or {}, joints, source, gid, "grasp_wide")}
-    pregrasp = {**rest, **_posture(raw.get("pregrasp") or {}, joints, source, gid, "pregrasp")}
-    efforts = _posture(raw.get("efforts") or {}, joints, source, gid, "efforts")
-    variation = _posture(raw.get("variation") or {}, joints, source, gid, "variation")
-    wrist = {}
-    for joint, span in (raw.get("wrist") or {}).items():
-        if joint not in joints:
-            raise ValidationError(source, gid, f"wrist.{joint}", "is not one of the map's joints")
-        if not (isinstance(span, list) and len(span) == 2 and span[0] <= span[1]):
-            raise ValidationError(source, gid, f"wrist.{joint}", "must be [low, high]")
-        wrist[joint] = (float(span[0]), float(span[1]))
-    offset = raw.get("object_offset", [0.0, 0.0, 0.0])
-    if not (
-        isinstance(offset, list)
-        and len(offset) == 3
-        and all(isinstance(v, (int, float)) and abs(v) < 0.5 for v in offset)
-    ):
-        raise ValidationError(source, gid, "object_offset", "must be three offsets in metres, each below 0.5")
-    tilt = raw.get("object_tilt", 0.0)
-    if not isinstance(tilt, (int, float)) or not -90 <= tilt <= 90:
-        raise ValidationError(source, gid, "object_tilt", "must be an angle in degrees within [-90, 90]")
-    approach = raw.get("object_approach", "normal")
-    if approach not in ("normal", "fingers"):
-        raise ValidationError(source, gid, "object_approach", f"is {approach!r}, expected 'normal' or 'fingers'")
-    approximated = raw.get("approximated")
-    if approximated is not None and not isinstance(approximated, str):
-        raise ValidationError(source, gid, "approximated", "must say how the type is approximated")
-    return GraspPosture(
-        grasp_type=gid,
-        contact=contact,
-        fingers=tuple(fingers),
-        aperture=(float(aperture[0]), float(aperture[1])),
-        grasp=grasp,
-        grasp_wide=wide,
-        pregrasp=pregrasp,
-        efforts=efforts,
-        variation=variation,
-        wrist=wrist,
-        approximated=approximated,
-        object_offset=tuple(float(v) for v in offset),
-        object_tilt=float(tilt),
-        object_approach=approach,
-    )
-
-
-def _posture(raw: Any, joints, source: str, entry: str | None, name: str, complete: bool = False) -> dict[str, float]:
-    if not isinstance(raw, dict):
-        raise ValidationError(source, entry, name, "must map joint names to values")
-    out = {}
-    for joint, value in raw.items():
-        if joint not in joints:
-            raise ValidationError(source, entry, f"{name}.{joint}", "is not one of the map's joints")
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value or abs(value) > 1e3:
-            raise ValidationError(source, entry, f"{name}.{joint}", f"is {value!r}, expected a finite number")
-        out[joint] = float(value)
-    return out
+    """A grasp map from its plain data; errors name ``source``, the grasp type and the field."""
+    hand_map = parse_model(HandMap, data, source, entries=("grasps",), context={"taxonomy": taxonomy})
+    return hand_map.model_copy(update={"source": source})
 
 
 def load_hand_map(path: str | Path) -> HandMap:

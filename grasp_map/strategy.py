@@ -86,13 +86,12 @@ def grasp_candidates(
             turn = yaw(math.radians(yaw_deg))
             for flipped in (False, True):
                 axis = turn @ np.asarray(base_grip.axis) * (-1 if flipped else 1)
-                grip = Grip(
-                    kind,
-                    tuple(turn @ np.asarray(base_grip.center)),
-                    tuple(axis),
-                    tuple(turn @ np.asarray(base_grip.approach)),
-                    base_grip.span,
-                    base_grip.depth,
+                grip = base_grip.model_copy(
+                    update={
+                        "center": tuple(turn @ np.asarray(base_grip.center)),
+                        "axis": tuple(axis),
+                        "approach": tuple(turn @ np.asarray(base_grip.approach)),
+                    }
                 )
                 pose, approach = hand_pose_for(grip, obj_pose, frame, grasp)
                 horizontal = approach[:2] / (np.linalg.norm(approach[:2]) or 1.0)

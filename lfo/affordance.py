@@ -42,6 +42,7 @@ from lfo_base.yamlio import dump_yaml, load_package_yaml, parse_yaml, read_user_
 KINDS = ("varied", "uniform")
 SUM_TOLERANCE = 1e-6
 FORMAT = "lfo-affordance"
+_TOP_FIELDS = ("format", "version", "grasp_types", "objects")
 VERSION = 1
 SHIPPED_SOURCE = "lfo/data/affordance.yaml (shipped default)"
 KEY_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_]*$")
@@ -185,6 +186,10 @@ class AffordanceDB:
     def from_dict(cls, data: Any, source: str, taxonomy: Taxonomy | None = None) -> AffordanceDB:
         if not isinstance(data, Mapping):
             raise ValidationError(source, None, None, "expected a mapping with 'objects'")
+        unknown = [k for k in data if k not in _TOP_FIELDS]
+        if unknown:
+            fields = ", ".join(_TOP_FIELDS)
+            raise ValidationError(source, None, str(unknown[0]), f"is not a field here (fields: {fields})")
         if data.get("format", FORMAT) != FORMAT:
             raise ValidationError(source, None, "format", f"is {data.get('format')!r}, expected {FORMAT!r}")
         if data.get("version", VERSION) != VERSION:

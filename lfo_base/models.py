@@ -52,7 +52,11 @@ RotationRows = Annotated[tuple[Vec3, Vec3, Vec3], AfterValidator(_proper_rotatio
 
 
 class FileModel(pydantic.BaseModel):
-    """A part of a file format: unknown keys are refused with the list of known ones."""
+    """A part of a file format: unknown keys are refused with the list of known ones.
+
+    Fields declared with ``Field(exclude=True)`` are not written in files (a mapping's key,
+    say, that the parent fills in) and are refused there too.
+    """
 
     model_config = pydantic.ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)
 
@@ -60,13 +64,20 @@ class FileModel(pydantic.BaseModel):
     @classmethod
     def _refuse_unknown_keys(cls, data: Any) -> Any:
         if isinstance(data, dict):
-            known = [field.alias or name for name, field in cls.model_fields.items()]
+            known = [field.alias or name for name, field in cls.model_fields.items() if not field.exclude]
             for key in data:
                 if key not in known:
                     raise PydanticCustomError(
                         "unknown_field", "is not a field", {"key": str(key), "known": ", ".join(known)}
                     )
         return data
+
+
+def field_error(path: str | tuple, problem: str) -> PydanticCustomError:
+    """An error for a model validator that checks several fields: ``path`` (a key, or a tuple of
+    keys and indices below the model) is where the problem is, ``problem`` what it is."""
+    at = path if isinstance(path, tuple) else (path,)
+    return PydanticCustomError("field_problem", "{problem}", {"at": at, "problem": problem})
 
 
 M = TypeVar("M", bound=pydantic.BaseModel)
@@ -90,6 +101,8 @@ def one_line_error(err: pydantic.ValidationError, data: Any, source: str, entrie
     loc = _data_path(first["loc"], data)
     if first["type"] == "unknown_field":
         loc = (*loc, first["ctx"]["key"])
+    elif first["type"] == "field_problem":
+        loc = (*loc, *first["ctx"]["at"])
     entry = None
     if len(loc) >= 2 and loc[0] in entries:
         entry, loc = str(loc[1]), loc[2:]
@@ -142,6 +155,14 @@ _EXPECTED = {
 }
 
 
+_BOUNDS = {
+    "greater_than": ("gt", ">"),
+    "greater_than_equal": ("ge", ">="),
+    "less_than": ("lt", "<"),
+    "less_than_equal": ("le", "<="),
+}
+
+
 def _shown(value: Any) -> str:
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
@@ -151,6 +172,8 @@ def _problem(error: dict) -> str:
     kind, ctx = error["type"], error.get("ctx") or {}
     if kind == "unknown_field":
         return f"is not a field here (fields: {ctx['known']})"
+    if kind == "field_problem":
+        return error["msg"]
     if kind == "missing":
         return "is missing"
     if kind == "finite_number":
@@ -159,6 +182,11 @@ def _problem(error: dict) -> str:
         return f"is {_shown(error['input'])}, expected {ctx['expected']}"
     if kind in _EXPECTED:
         return f"is {_shown(error['input'])}, expected {_EXPECTED[kind]}"
+    bound = _BOUNDS.get(kind)
+    if bound is not None:
+        limit = ctx[bound[0]]
+        limit = f"{limit:g}" if isinstance(limit, float) else limit
+        return f"is {_shown(error['input'])}, must be {bound[1]} {limit}"
     if kind in ("too_short", "too_long"):
         return f"has {ctx.get('actual_length')} items, expected {ctx.get('min_length', ctx.get('max_length'))}"
     message = error["msg"]

@@ -106,6 +106,8 @@ def test_aliases_in_files_are_stored_as_canonical_ids(tmp_path):
             "already a name of 'a'",
         ),
         ("format: something-else\nobjects: {}\n", "field 'format'"),
+        ("version: 99\nobjects: {}\n", "field 'version': is 99"),
+        ("objekts: {}\n", "field 'objekts': is not a field here (fields: format, version, grasp_types, objects)"),
         ("objects: [1, 2]\n", "field 'objects'"),
         ("objects:\n  thermos:\n    varied: {tripod: 1.0\n", "not valid YAML"),
     ],

@@ -1,3 +1,6 @@
+import re
+
+import numpy as np
 import pytest
 
 from grasp_map.catalog import default_catalog, load_catalog
@@ -25,11 +28,35 @@ def test_unknown_object_lists_the_known_ones():
         ("{shape: box, size: [0.1, 0.1]}", "size"),
         ("{shape: box, size: [100, 0.1, 0.1]}", "size"),
         ("{shape: box, size: [0.1, 0.1, 0.1], upright_axis: [0, 0, 2]}", "upright_axis"),
-        ("{shape: box, size: [0.1, 0.1, 0.1], features: [wheels]}", "features"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], features: [wheels]}", "features[0]"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], colour: red}", "colour"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], parts: [{role: body}]}", "parts[0]"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], parts: [{role: body, cylinder: 0.02}]}", "parts[0].fromto"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], grips: {body: {center: [0, 0, 0], axis: [0, 0, 1], "
+         "approach: [0, 0, 1], span: 0.1}}}", "grips.body.approach"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], grips: {body: {center: [0, 0, 0], axis: [0, 0, 1], "
+         "approach: [1, 0, 0], span: -0.1}}}", "grips.body.span"),
+        ("{shape: box, size: [0.1, 0.1, 0.1], grips: {wheel: {center: [0, 0, 0], axis: [0, 0, 1], "
+         "approach: [1, 0, 0], span: 0.1}}}", "grips.wheel"),
     ],
 )
 def test_bad_catalog_entries(tmp_path, entry, field):
     path = tmp_path / "objects.yaml"
-    path.write_text(f"objects:\n  vase: {entry}\n")
-    with pytest.raises(ValidationError, match=f"entry 'vase', field '{field}'"):
+    path.write_text(f"format: lfo-objects\nversion: 1\nobjects:\n  vase: {entry}\n")
+    with pytest.raises(ValidationError, match=re.escape(f"entry 'vase', field '{field}")):
         load_catalog(path)
+
+
+def test_catalog_versions_are_checked(tmp_path):
+    path = tmp_path / "objects.yaml"
+    path.write_text("format: lfo-objects\nversion: 99\nobjects: {}\n")
+    with pytest.raises(ValidationError, match="field 'version': is 99, expected 1"):
+        load_catalog(path)
+
+
+def test_grips_are_unit_and_scaled_objects_keep_their_kind():
+    mug = default_catalog()["mug"]
+    grip = mug.grips["handle"]
+    assert grip.kind == "handle" and abs(np.linalg.norm(grip.axis) - 1) < 1e-12
+    wide = mug.scaled((2.0, 1.0, 1.0))
+    assert wide.key == "mug" and wide.grips["handle"].kind == "handle" and wide.size[0] == 2 * mug.size[0]

@@ -2,6 +2,7 @@
 
 Scene YAML::
 
+    format: lfo-scene             # optional, with version: 1
     object: mug                   # optional: overrides the object named in the instruction
     pose: [x, y, z, qw, qx, qy, qz]   # object frame in the robot base frame (m; w, x, y, z)
     size_scale: [1, 1, 1]         # optional: stretch the catalog object along its axes
@@ -15,19 +16,21 @@ and from above.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import pinocchio as pin
+from pydantic import Field
 
-from lfo_base.errors import InputError, ValidationError
+from lfo_base.errors import InputError
+from lfo_base.models import FileModel, Name, Number, Vec3, parse_model
 from lfo_base.poses import make_pose, parse_pose
 from lfo_base.yamlio import load_yaml_file
 
 DEFAULT_POSITION = (0.5, 0.05, 0.0)
 DEFAULT_DESTINATION_OFFSET = (0.0, -0.2, 0.0)
+Scale = Annotated[Number, Field(ge=0.2, le=5)]  # a stretch factor of the catalog object
 
 
 @dataclass(frozen=True)
@@ -63,44 +66,26 @@ def scene_from_pose(text: str) -> Scene:
     return Scene(None, pose, float(pose.translation[2]), source="--object-pose")
 
 
+class SceneFile(FileModel):
+    """A scene file as written; see the module docstring."""
+
+    format: Literal["lfo-scene"] = "lfo-scene"
+    version: Literal[1] = 1
+    object: Name | None = None
+    pose: list[Number]  # x y z, or x y z qw qx qy qz
+    size_scale: tuple[Scale, Scale, Scale] = (1.0, 1.0, 1.0)
+    table_height: Number | None = None
+    destination: Vec3 | None = None
+
+
 def load_scene(path: str) -> Scene:
     """A scene YAML file (object pose in the robot base frame, m; quaternion w, x, y, z)."""
     return parse_scene(load_yaml_file(path), str(path))
 
 
 def parse_scene(data: Any, path: str) -> Scene:
-    if not isinstance(data, dict):
-        raise ValidationError(path, None, None, "a scene must be a mapping")
-    unknown = sorted(set(data) - {"object", "pose", "size_scale", "table_height", "destination"})
-    if unknown:
-        raise ValidationError(path, None, unknown[0], "is not a field of a scene")
-    if "pose" not in data:
-        raise ValidationError(path, None, "pose", "is missing ([x, y, z] or [x, y, z, qw, qx, qy, qz])")
-    if not isinstance(data["pose"], list):
-        raise ValidationError(path, None, "pose", "must be a list of numbers")
-    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in data["pose"]):
-        raise ValidationError(path, None, "pose", "must be a list of numbers")
-    pose = parse_pose(data["pose"], f"{path}, field 'pose'")
-    scale = data.get("size_scale", [1.0, 1.0, 1.0])
-    if not (
-        isinstance(scale, list)
-        and len(scale) == 3
-        and all(isinstance(v, (int, float)) and 0.2 <= v <= 5 for v in scale)
-    ):
-        raise ValidationError(path, None, "size_scale", "must be three factors in [0.2, 5]")
-    table = data.get("table_height", float(pose.translation[2]))
-    if not isinstance(table, (int, float)) or not math.isfinite(table):
-        raise ValidationError(path, None, "table_height", "must be a number (m)")
-    destination = data.get("destination")
-    if destination is not None:
-        if not (
-            isinstance(destination, list)
-            and len(destination) == 3
-            and all(isinstance(v, (int, float)) and math.isfinite(v) for v in destination)
-        ):
-            raise ValidationError(path, None, "destination", "must be [x, y, z] in metres")
-        destination = np.asarray(destination, dtype=float)
-    obj = data.get("object")
-    if obj is not None and not isinstance(obj, str):
-        raise ValidationError(path, None, "object", "must be an object name")
-    return Scene(obj, pose, float(table), tuple(float(v) for v in scale), destination, path)
+    scene = parse_model(SceneFile, data, path)
+    pose = parse_pose(scene.pose, f"{path}, field 'pose'")
+    table = scene.table_height if scene.table_height is not None else float(pose.translation[2])
+    destination = None if scene.destination is None else np.asarray(scene.destination, dtype=float)
+    return Scene(scene.object, pose, float(table), scene.size_scale, destination, path)

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from grasp_map.catalog import Grip, ObjectSpec, Part
+from grasp_map.catalog import ObjectSpec
 
 GENERIC_SIZE = 0.06  # m, the box that stands in for an object the catalog does not know
 
@@ -15,16 +15,14 @@ GENERIC_SIZE = 0.06  # m, the box that stands in for an object the catalog does 
 def generic_object(key: str, scale=(1.0, 1.0, 1.0)) -> ObjectSpec:
     """A 6 cm box with every grip kind, for objects the catalog does not know."""
     h = GENERIC_SIZE / 2
-    grips = {
-        kind: Grip(kind, (0.0, 0.0, h), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0), GENERIC_SIZE, GENERIC_SIZE)
-        for kind in ("body", "handle", "neck", "stem")
-    }
-    for kind in ("top", "edge", "rim"):
-        grips[kind] = Grip(kind, (0.0, 0.0, 2 * h - 0.01), (0.0, 1.0, 0.0), (0.0, 0.0, -1.0), GENERIC_SIZE, 0.02)
-    spec = ObjectSpec(
-        key, "box", (GENERIC_SIZE,) * 3, parts=(Part("body", "box", pos=(0, 0, h), half=(h, h, h)),), grips=grips
+    side = {"center": (0.0, 0.0, h), "axis": (0.0, 0.0, 1.0), "approach": (1.0, 0.0, 0.0), "span": GENERIC_SIZE}
+    top = {"center": (0.0, 0.0, 2 * h - 0.01), "axis": (0.0, 1.0, 0.0), "approach": (0.0, 0.0, -1.0)}
+    grips = {kind: side for kind in ("body", "handle", "neck", "stem")}
+    grips.update({kind: {**top, "span": GENERIC_SIZE, "depth": 0.02} for kind in ("top", "edge", "rim")})
+    spec = ObjectSpec.model_validate(
+        {"shape": "box", "size": [GENERIC_SIZE] * 3, "parts": [{"role": "body", "box": [h, h, h], "pos": [0, 0, h]}], "grips": grips}
     )
-    return spec.scaled(scale)
+    return spec.model_copy(update={"key": key}).scaled(scale)
 
 
 @dataclass

@@ -11,6 +11,7 @@ plain data (as YAML or JSON gives it) and turns pydantic's report into one
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
@@ -103,6 +104,8 @@ def one_line_error(err: pydantic.ValidationError, data: Any, source: str, entrie
         loc = (*loc, first["ctx"]["key"])
     elif first["type"] == "field_problem":
         loc = (*loc, *first["ctx"]["at"])
+    elif first["type"] in ("union_tag_invalid", "union_tag_not_found"):
+        loc = (*loc, first["ctx"]["discriminator"].strip("'"))
     entry = None
     if len(loc) >= 2 and loc[0] in entries:
         entry, loc = str(loc[1]), loc[2:]
@@ -174,6 +177,11 @@ def _problem(error: dict) -> str:
         return f"is not a field here (fields: {ctx['known']})"
     if kind == "field_problem":
         return error["msg"]
+    if kind == "union_tag_invalid":  # the tags are reprs: "<Skill.GRASP: 'GRASP'>, ..." or "'a', 'b'"
+        tags = re.findall(r"'([^']*)'>", ctx["expected_tags"]) or re.findall(r"'([^']*)'", ctx["expected_tags"])
+        return f"is {ctx['tag']!r}, expected one of {', '.join(tags)}"
+    if kind == "union_tag_not_found":
+        return "is missing"
     if kind == "missing":
         return "is missing"
     if kind == "finite_number":

@@ -214,7 +214,7 @@ def record(tmp_path_factory):
     image = folder / "hand.png"
     Image.fromarray(np.zeros((64, 64, 3), dtype=np.uint8)).save(image)
     result = Teacher(DB).teach(str(image), "Pick up the mug", "panda", default_scene(), grasp_type="large_diameter")
-    return result.record
+    return result.record.to_data()
 
 
 json_values = st.recursive(
@@ -280,9 +280,9 @@ def test_exporters_write_every_valid_record(record, data):
         for pose in poses:
             pose["position"] = data.draw(st.lists(numbers, min_size=3, max_size=3))
     mutated["recognition"]["grasp_type"] = data.draw(st.sampled_from(list(TAX.ids)))
-    validate(mutated, "mutated")
+    checked = validate(mutated, "mutated")
     for fmt in FORMATS:
-        out = export(mutated, fmt)
+        out = export(checked, fmt)
         parsed = json.loads(out) if out.lstrip().startswith(("{", "[")) else yaml.safe_load(out)
         assert parsed
         assert "NaN" not in out and ".nan" not in out

@@ -5,7 +5,6 @@ that drifts from what lfo says fails here.
 """
 
 import contextlib
-import copy
 import fcntl
 import io
 import json
@@ -156,10 +155,10 @@ def files(tmp_path_factory):
     text = f["RECORD.yaml"].read_text()
     f["TRUNCATEDRECORD.yaml"] = tmp / "truncatedrecord.yaml"
     f["TRUNCATEDRECORD.yaml"].write_text(text[: text.index("\nobject:") + 1])  # cut short at a line
-    bad = copy.deepcopy(record)
+    bad = record.to_data()
     bad["robot"]["name"] = 5
     f["BADRECORD.yaml"] = _write_yaml(tmp / "badrecord.yaml", bad)
-    nan = copy.deepcopy(record)
+    nan = record.to_data()
     nan["object"]["pose"]["position"][0] = float("nan")
     f["NANRECORD.json"] = tmp / "nanrecord.json"
     f["NANRECORD.json"].write_text(json.dumps(nan))

@@ -6,18 +6,19 @@ import json
 import numpy as np
 import pinocchio as pin
 import pytest
+import yaml
 from PIL import Image
 
 from grasp_map.catalog import default_catalog
-from grasp_map.hand_map import shipped_hand_map
+from grasp_map.hand_map import hand_map_for
 from lfo.affordance import AffordanceDB
 from lfo.skill.export import export
 from lfo.skill.plan import plan_skill
-from lfo.skill.record import load_record, save_record
+from lfo.skill.record import Skill, load_record, save_record
 from lfo.skill.scene import default_scene, load_scene, scene_from_pose
 from lfo.skill.teach import Teacher
 from lfo_base.errors import InputError, ValidationError
-from lfo_base.poses import pose_from_wxyz, pose_numbers, rotation_distance
+from lfo_base.poses import pose_numbers, rotation_distance
 from robots.model import load_robot
 
 from conftest import run_lfo
@@ -50,18 +51,18 @@ def image(tmp_path_factory):
 def test_recorded_poses_are_reached_by_the_recorded_solutions(teacher, image, robot, instruction):
     result = teacher.teach(image, instruction, robot, default_scene())
     record = result.record
-    assert result.feasible and record["skills"][0]["skill"] == "GRASP" and record["skills"][-1]["skill"] == "RELEASE"
+    assert result.feasible and record.skills[0].skill is Skill.GRASP and record.skills[-1].skill is Skill.RELEASE
     r = load_robot(robot)
-    for skill in record["skills"]:
-        for wp in skill["waypoints"]:
-            reached = r.fk(np.asarray(wp["q"]))
-            np.testing.assert_allclose(reached.translation, wp["pose"]["position"], atol=2e-5)
-            recorded = pose_from_wxyz(wp["pose"]["position"], wp["pose"]["quaternion_wxyz"])
-            assert rotation_distance(reached, recorded) < 2e-5
-            assert r.in_limits(np.asarray(wp["q"])) and wp["ik"]["converged"]
-    grasp = record["skills"][0]
-    pre, at = np.asarray(grasp["pregrasp_pose"]["position"]), np.asarray(grasp["grasp_pose"]["position"])
-    np.testing.assert_allclose(at - pre, grasp["standoff_m"] * np.asarray(grasp["approach_direction"]), atol=1e-5)
+    assert record.robot.joint_names == r.joint_names and record.robot.digest == r.digest
+    for skill in record.skills:
+        for wp in skill.waypoints:
+            reached = r.fk(np.asarray(wp.q))
+            np.testing.assert_allclose(reached.translation, wp.pose.position, atol=2e-5)
+            assert rotation_distance(reached, wp.pose.se3()) < 2e-5
+            assert r.in_limits(np.asarray(wp.q)) and wp.ik.converged and wp.ik.seconds is None
+    grasp = record.grasp
+    pre, at = np.asarray(grasp.pregrasp_pose.position), np.asarray(grasp.grasp_pose.position)
+    np.testing.assert_allclose(at - pre, grasp.standoff_m * np.asarray(grasp.approach_direction), atol=1e-5)
 
 
 def test_task_becomes_the_right_skills(teacher, image):
@@ -75,7 +76,7 @@ def test_task_becomes_the_right_skills(teacher, image):
         "Squeeze the banana",
     ):
         record = teacher.teach(image, text, "panda", default_scene()).record
-        skills[text] = [s["skill"] for s in record["skills"]]
+        skills[text] = [s.skill.value for s in record.skills]
     assert skills["Pick up the apple"] == ["GRASP", "PICK", "RELEASE"]
     assert skills["Put the mug on the plate"] == ["GRASP", "PICK", "PLACE", "RELEASE"]
     assert skills["Pour from the pitcher"] == ["GRASP", "PICK", "ROTATE", "RELEASE"]
@@ -86,34 +87,70 @@ def test_task_becomes_the_right_skills(teacher, image):
 
 def test_unknown_object_falls_back_to_cnn_only_and_says_so(teacher, image):
     record = teacher.teach(image, "Pick up the teapot", "panda", default_scene()).record
-    assert record["recognition"]["method"] == "cnn" and "no_affordance_match" in record["recognition"]["flags"]
-    assert any("not in the object catalog" in f for f in record["flags"])
-    assert "no_affordance_match" in record["flags"]
+    assert record.recognition.method == "cnn" and "no_affordance_match" in record.recognition.flags
+    assert any("not in the object catalog" in f for f in record.flags)
+    assert "no_affordance_match" in record.flags
 
 
 def test_records_round_trip_yaml_and_json(teacher, image, tmp_path):
     record = teacher.teach(image, "Put the mug on the plate", "ur5_allegro", default_scene()).record
     for name in ("r.yaml", "r.json"):
         path = save_record(record, tmp_path / name)
-        assert load_record(path) == json.loads(json.dumps(record))
-    assert record["quaternion_order"] == "wxyz" and record["units"]["length"] == "m"
-    assert len(record["demonstration"]["image"]["sha256"]) == 64
+        assert load_record(path) == record
+    data = record.to_data()
+    assert data["quaternion_order"] == "wxyz" and data["units"]["length"] == "m"
+    assert len(data["demonstration"]["image"]["sha256"]) == 64
+    assert "timings" not in data and "seconds" not in data["skills"][0]["waypoints"][0]["ik"]
+    timed = teacher.teach(image, "Put the mug on the plate", "ur5_allegro", default_scene(), timings=True).record
+    assert set(timed.timings) == {"parse", "cnn", "fusion", "planning"} and timed.grasp.waypoints[0].ik.seconds > 0
+
+
+def test_the_same_demonstration_gives_the_same_record_byte_for_byte(teacher, image, tmp_path):
+    texts = []
+    for i in range(2):
+        record = teacher.teach(image, "Put the mug on the plate", "panda", default_scene()).record
+        texts.append(save_record(record, tmp_path / f"same{i}.yaml").read_bytes())
+    assert texts[0] == texts[1]
+
+
+def test_the_shipped_json_schema_is_the_records_own_and_accepts_real_records(teacher, image):
+    import jsonschema
+
+    from lfo.skill.record import SCHEMA_FILE, json_schema
+
+    shipped = json.loads(SCHEMA_FILE.read_text())
+    assert shipped == json.loads(json.dumps(json_schema())), "regenerate it: python -m lfo.skill.record"
+    record = teacher.teach(image, "Pour from the pitcher", "ur5_allegro", default_scene()).record
+    jsonschema.Draft202012Validator(shipped).validate(record.to_data())
+    broken = record.to_data()
+    broken["skills"][0]["approach_direction"] = "down"
+    assert list(jsonschema.Draft202012Validator(shipped).iter_errors(broken))
 
 
 def test_invalid_records_report_the_first_problem(teacher, image, tmp_path):
     record = teacher.teach(image, "Pick up the apple", "panda", default_scene()).record
-    broken = json.loads(json.dumps(record))
+    broken = record.to_data()
     del broken["skills"][0]["grasp_pose"]
-    with pytest.raises(ValidationError, match=r"field 'skills\[0\]': 'grasp_pose' is a required property"):
-        save_record(broken, tmp_path / "x.yaml")
-    assert not (tmp_path / "x.yaml").exists()
-    broken = json.loads(json.dumps(record))
+    (tmp_path / "x.yaml").write_text(yaml.safe_dump(broken))
+    with pytest.raises(ValidationError, match=r"field 'skills\[0\]\.grasp_pose': is missing"):
+        load_record(tmp_path / "x.yaml")
+    broken = record.to_data()
     broken["skills"][1]["waypoints"][0]["pose"]["quaternion_wxyz"] = [1, 0, 0]
     (tmp_path / "y.json").write_text(json.dumps(broken))
     with pytest.raises(ValidationError, match=r"skills\[1\]\.waypoints\[0\]\.pose\.quaternion_wxyz"):
         load_record(tmp_path / "y.json")
+    broken = record.to_data()
+    broken["skills"][1]["skill"] = "JUGGLE"
+    (tmp_path / "w.json").write_text(json.dumps(broken))
+    with pytest.raises(ValidationError, match=r"field 'skills\[1\]\.skill': is 'JUGGLE', expected one of GRASP, PICK"):
+        load_record(tmp_path / "w.json")
+    broken = record.to_data()
+    broken["skills"].append(broken["skills"][0])
+    (tmp_path / "v.json").write_text(json.dumps(broken))
+    with pytest.raises(ValidationError, match=r"field 'skills\[3\]': a record holds at most one GRASP"):
+        load_record(tmp_path / "v.json")
     (tmp_path / "z.yaml").write_text("format: lfo-skill-record\n")
-    with pytest.raises(ValidationError, match="is a required property"):
+    with pytest.raises(ValidationError, match="is missing"):
         load_record(tmp_path / "z.yaml")
 
 
@@ -189,7 +226,7 @@ def test_scenes(tmp_path):
 def test_unreachable_object_is_infeasible_with_reasons():
     robot = load_robot("panda")
     far = scene_from_pose("2.0 0.0 0.0")
-    plan = plan_skill(robot, shipped_hand_map("panda_gripper"), default_catalog()["apple"], far, "power_sphere", "pick")
+    plan = plan_skill(robot, hand_map_for(robot), default_catalog()["apple"], far, "power_sphere", "pick")
     assert not plan.feasible and plan.rejected and all("IK" in r["reason"] for r in plan.rejected)
     assert "no feasible grasp candidate" in plan.flags
 
@@ -289,14 +326,14 @@ def test_objects_at_the_workspace_edge_give_flagged_records_without_nan(teacher,
     for i, text in enumerate(poses):
         result = teacher.teach(image, "Pick up the mug", robot, scene_from_pose(text), grasp_type="large_diameter")
         record = result.record
-        path = save_record(record, tmp_path / f"edge_{i}.yaml")  # validation refuses NaN and inf
-        assert load_record(path) == json.loads(json.dumps(record))
-        waypoints = [wp for s in record["skills"] for wp in s["waypoints"]]
-        reached = bool(waypoints) and all(wp["ik"]["converged"] for wp in waypoints)
-        assert record["feasible"] == reached, text
-        if not record["feasible"]:
-            assert record["rejected_candidates"] and "no feasible grasp candidate" in record["flags"], text
-        feasible.append(record["feasible"])
+        path = save_record(record, tmp_path / f"edge_{i}.yaml")  # the record's types refuse NaN and inf
+        assert load_record(path) == record
+        waypoints = [wp for s in record.skills for wp in s.waypoints]
+        reached = bool(waypoints) and all(wp.ik.converged for wp in waypoints)
+        assert record.feasible == reached, text
+        if not record.feasible:
+            assert record.rejected_candidates and "no feasible grasp candidate" in record.flags, text
+        feasible.append(record.feasible)
     assert feasible[2] and not feasible[6]  # the default spot is reachable, 1.2 m out is not
 
 
@@ -336,12 +373,12 @@ def test_turned_objects_get_the_same_grasp_in_their_frame_recorded_as_planned(te
                     continue
                 instruction = f"Grab the {key.replace('_', ' ')}"
                 record = teacher.teach(image, instruction, robot_name, scene, grasp_type=grasp_type).record
-                grasp_skill = record["skills"][0]
-                recorded = pose_from_wxyz(grasp_skill["grasp_pose"]["position"], grasp_skill["grasp_pose"]["quaternion_wxyz"])
+                grasp_skill = record.grasp
+                recorded = grasp_skill.grasp_pose.se3()
                 # the record holds the planned orientation (no half-turn lost in a conversion) ...
                 assert rotation_distance(recorded, plan.candidate.pose) < 1e-6, (key, grasp_type, turn)
                 # ... its approach is where the hand's reach axis points ...
-                np.testing.assert_allclose(recorded.rotation @ reach, grasp_skill["approach_direction"], atol=1e-6)
+                np.testing.assert_allclose(recorded.rotation @ reach, grasp_skill.approach_direction, atol=1e-6)
                 # ... and in the object's frame it is one of the object's own grasps, whatever the turn
                 in_object = scene.pose.actInv(recorded)
                 gaps = [rotation_distance(in_object, a) + np.linalg.norm(in_object.translation - a.translation) for a in allowed]

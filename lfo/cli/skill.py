@@ -26,7 +26,7 @@ def register(commands) -> None:
         help="many demonstrations: a CSV with columns image, instruction (optional robot, object_pose), "
         "or an lfo synth folder (its manifest; instruction 'Pick up the <object>')",
     )
-    p.add_argument("--robot", default="panda", help="robot name (default panda)")
+    p.add_argument("--robot", default="panda", help="robot name (lfo robots list) or robot file (default panda)")
     place = p.add_mutually_exclusive_group()
     place.add_argument("--object-pose", metavar='"x y z [qw qx qy qz]"', help="object pose in the robot base frame")
     place.add_argument("--scene", metavar="FILE", help="scene YAML (object pose, table height, destination)")
@@ -38,6 +38,11 @@ def register(commands) -> None:
     p.add_argument("--workers", type=integer(1), default=1, help="processes for --batch")
     p.add_argument("--limit", type=integer(1), help="--batch: only the first N demonstrations")
     p.add_argument("--json", action="store_true", help="print the record (single) or the summary (batch)")
+    p.add_argument(
+        "--timings",
+        action="store_true",
+        help="keep the seconds of each stage and IK solve in the record (they change from run to run)",
+    )
     p.set_defaults(run=run_teach)
 
     p = commands.add_parser("export", help="export a skill record to ITES, tasqsym or MoveIt")
@@ -49,7 +54,7 @@ def register(commands) -> None:
     p = commands.add_parser(
         "check-map", help="test a robot's grasp map offline on every object of the affordance support"
     )
-    p.add_argument("--robot", required=True)
+    p.add_argument("--robot", required=True, help="robot name (lfo robots list) or robot file")
     p.add_argument("--objects", help="comma-separated object keys (default: all)")
     p.add_argument("--db", metavar="FILE", help="affordance database")
     p.add_argument("-o", "--output", metavar="DIR", help="write check.json and a contact sheet check.png here")
@@ -99,12 +104,18 @@ def run_teach(args) -> int:
         check_writable(args.output)
     teacher = Teacher(resolve_db(args.db), args.model)
     result = teacher.teach(
-        args.image, args.instruction, args.robot, _scene(args), kind=args.kind, grasp_type=args.grasp_type
+        args.image,
+        args.instruction,
+        args.robot,
+        _scene(args),
+        kind=args.kind,
+        grasp_type=args.grasp_type,
+        timings=args.timings,
     )
     if args.output:
         save_record(result.record, args.output)
     if args.json:
-        emit_json(result.record)
+        emit_json(result.record.to_data())
     else:
         print("\n".join(summary_lines(result)))
         if args.output:
@@ -166,26 +177,35 @@ def _init_batch(db_path, model):
     _batch_teacher = Teacher(resolve_db(db_path), model)
 
 
+def _done(item: dict, record, target: str) -> dict:
+    """A batch summary row for a finished record."""
+    return {
+        "name": item["name"],
+        "image": item["image"],
+        "status": "done",
+        "grasp_type": record.recognition.grasp_type,
+        "feasible": record.feasible,
+        "record": os.path.basename(target),
+    }
+
+
 def _teach_item(job):
     from lfo.skill.record import save_record
     from lfo.skill.scene import default_scene, scene_from_pose
     from lfo_base.errors import LfoError
 
-    item, out, kind = job
+    item, out, kind, timings = job
     target = os.path.join(out, item["name"] + ".yaml")
     try:  # one bad demonstration is recorded in the summary and never stops the batch
         scene = scene_from_pose(item["object_pose"]) if item["object_pose"] else default_scene()
-        result = _batch_teacher.teach(item["image"], item["instruction"], item["robot"], scene, kind=kind)
+        result = _batch_teacher.teach(
+            item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings
+        )
         save_record(result.record, target)
-        return {
-            "name": item["name"],
-            "image": item["image"],
-            "status": "done",
-            "grasp_type": result.grasp_type,
-            "feasible": result.feasible,
-            "record": os.path.basename(target),
-            "seconds": result.timings.as_dict(),
-        }
+        row = _done(item, result.record, target)
+        if timings:
+            row["seconds"] = result.timings.as_dict()
+        return row
     except LfoError as err:
         return {"name": item["name"], "image": item["image"], "status": "failed", "error": str(err)}
     except Exception as err:  # an lfo bug on this item: keep going, say so
@@ -237,21 +257,13 @@ def _teach_batch(args) -> int:
             except LfoError:
                 record = None  # damaged by hand: redo it
             if record is not None:
-                results[item["name"]] = {
-                    "name": item["name"],
-                    "image": item["image"],
-                    "status": "done",
-                    "grasp_type": record["recognition"]["grasp_type"],
-                    "feasible": record["feasible"],
-                    "record": os.path.basename(target),
-                    "skipped": True,
-                }
+                results[item["name"]] = {**_done(item, record, target), "skipped": True}
                 continue
         todo.append(item)
     unfinished = remove_unfinished(args.output)
     if todo and os.path.exists(summary_path):  # a summary marks a finished batch; keep the old one as .bak
         os.replace(summary_path, summary_path + ".bak")
-    jobs = [(item, args.output, args.kind) for item in todo]
+    jobs = [(item, args.output, args.kind, args.timings) for item in todo]
     bar = tqdm(total=len(jobs), desc="teach", unit="demo", disable=args.json, dynamic_ncols=True)
     if args.workers <= 1:
         _init_batch(args.db, args.model)
@@ -311,7 +323,10 @@ def run_render(args) -> int:
     from lfo.skill.record import load_record
     from lfo.skill.render import render_record
 
-    path = render_record(load_record(args.record), args.output, args.size)
+    def warn(message):
+        print(f"lfo: warning: {message}", file=sys.stderr)
+
+    path = render_record(load_record(args.record), args.output, args.size, record_path=args.record, warn=warn)
     print(f"wrote {path}")
     return 0
 

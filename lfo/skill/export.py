@@ -16,19 +16,20 @@ from __future__ import annotations
 
 import json
 
+from lfo.skill.record import Skill, SkillRecord
 from lfo_base.errors import InputError
 from lfo_base.yamlio import dump_yaml
 
 FORMATS = ("ites", "tasqsym", "moveit")
 _ITES_TASK = {
-    "GRASP": "GRASP",
-    "PICK": "PTG11",
-    "BRING": "PTG12",
-    "PLACE": "PTG13",
-    "OPEN": "PTG3",
-    "ROTATE": "PTG5",
-    "WIPE": "PTG12",
-    "RELEASE": "RELEASE",
+    Skill.GRASP: "GRASP",
+    Skill.PICK: "PTG11",
+    Skill.BRING: "PTG12",
+    Skill.PLACE: "PTG13",
+    Skill.OPEN: "PTG3",
+    Skill.ROTATE: "PTG5",
+    Skill.WIPE: "PTG12",
+    Skill.RELEASE: "RELEASE",
 }
 
 
@@ -45,191 +46,182 @@ def _param(value, kind: str, description: str, default=None) -> dict:
     }
 
 
-def _positions(skill: dict) -> tuple[list, list]:
-    wps = skill["waypoints"]
-    return wps[0]["pose"]["position"], wps[-1]["pose"]["position"]
+def _positions(skill) -> tuple[list, list]:
+    wps = skill.waypoints
+    return list(wps[0].pose.position), list(wps[-1].pose.position)
 
 
-def to_ites(record: dict) -> dict:
-    side = record["robot"].get("laterality", "right")
-    parse = record["demonstration"]["parse"]
+def _v(values) -> list[float]:
+    return [float(v) for v in values]
+
+
+def to_ites(record: SkillRecord) -> dict:
+    side = record.robot.laterality
     tasks = []
     previous_end = None
-    for skill in record["skills"]:
+    for skill in record.skills:
         start, end = _positions(skill)
         start = previous_end or start
         task = {
-            "_task": _ITES_TASK[skill["skill"]],
+            "_task": _ITES_TASK[skill.skill],
             "hand_laterality": _param(side, "string", "hand", "unknown"),
             "start_laban": _param("", "string", "start hand posture (Labanotation); not observed"),
             "end_laban": _param("", "string", "end hand posture (Labanotation); not observed"),
         }
-        if skill["skill"] == "GRASP":
-            pre = skill["pregrasp_pose"]["position"]
-            task.update(
-                {
-                    "approach_direction": _param(skill["approach_direction"], "vector", "hand approach", [0, 0, 1]),
-                    "prepre_grasp_position": _param(pre, "vector", "pre-grasp hand position (m)"),
-                    "start_position": _param(pre, "vector", "approach start (m)"),
-                    "end_position": _param(skill["grasp_pose"]["position"], "vector", "grasp hand position (m)"),
-                    "grasp_type": _param(
-                        skill["coarse_class"].lower(),
-                        "string",
-                        f"coarse grasp type (Feix {skill['feix']}: {skill['grasp_type']})",
-                    ),
-                    "target_object_name": _param(record["object"]["key"], "string", "object name"),
-                    "target_object_attribute": _param(", ".join(parse.get("attributes", [])), "string", "attributes"),
-                    "object_upright_direction": _param([0, 0, 1], "vector", "object upright axis", [0, 0, 1]),
-                }
-            )
-        elif skill["skill"] in ("PICK", "OPEN"):
-            task["detach_direction"] = _param(skill["detach_direction"], "vector", "detach direction", [0, 0, 1])
-            task["start_position"] = _param(start, "vector", "start (m)")
-            if skill["skill"] == "OPEN":
-                task["end_position"] = _param(end, "vector", "end (m)")
-        elif skill["skill"] in ("BRING", "WIPE"):
-            task["start_position"] = _param(start, "vector", "start (m)")
-            task["end_position"] = _param(end, "vector", "end (m)")
-            if skill["skill"] == "WIPE":
-                task["hand_trajectory"] = _param(
-                    [w["pose"]["position"] for w in skill["waypoints"]], "vector", "wiping stroke (m)"
-                )
-        elif skill["skill"] == "PLACE":
-            task["attach_direction"] = _param(skill["attach_direction"], "vector", "attach direction", [0, 0, -1])
-            task["start_position"] = _param(start, "vector", "start (m)")
-        elif skill["skill"] == "ROTATE":
-            centre = skill["rotation_center_m"]
-            radius = sum((a - b) ** 2 for a, b in zip(start, centre, strict=True)) ** 0.5
-            task.update(
-                {
-                    "hand_trajectory": _param(
-                        [w["pose"]["position"] for w in skill["waypoints"]], "vector", "hand path (m)"
-                    ),
-                    "rotation_axis": _param(skill["rotation_axis"], "vector", "rotation axis", [0, 0, 1]),
-                    "rotation_center_position": _param(centre, "vector", "rotation centre (m)"),
-                    "rotation_radius": _param(round(radius, 6), "float", "rotation radius (m)"),
-                    "start_position": _param(start, "vector", "start (m)"),
-                    "end_position": _param(end, "vector", "end (m)"),
-                }
-            )
-        elif skill["skill"] == "RELEASE":
-            task["depart_direction"] = _param(skill["depart_direction"], "vector", "depart direction", [0, 0, 1])
-            task["end_position"] = _param(end, "vector", "end (m)")
+        task.update(_ites_parameters(record, skill, start, end))
         tasks.append(task)
         previous_end = end
     tasks.append({"_task": "END"})
-    image = record["demonstration"].get("image") or {}
-    return {"version": "1.0", "rawdata_path": image.get("path", ""), "task_models": tasks}
+    image = record.demonstration.image
+    return {"version": "1.0", "rawdata_path": image.path if image else "", "task_models": tasks}
 
 
-def to_tasqsym(record: dict) -> dict:
-    side = record["robot"].get("laterality", "right")
-    target = record["object"]["key"]
+def _ites_parameters(record: SkillRecord, skill, start: list, end: list) -> dict:
+    """The ITES parameters of one skill (start and end positions in m)."""
+    kind = skill.skill
+    if kind is Skill.GRASP:
+        pre = _v(skill.pregrasp_pose.position)
+        return {
+            "approach_direction": _param(_v(skill.approach_direction), "vector", "hand approach", [0, 0, 1]),
+            "prepre_grasp_position": _param(pre, "vector", "pre-grasp hand position (m)"),
+            "start_position": _param(pre, "vector", "approach start (m)"),
+            "end_position": _param(_v(skill.grasp_pose.position), "vector", "grasp hand position (m)"),
+            "grasp_type": _param(
+                skill.coarse_class.lower(), "string", f"coarse grasp type (Feix {skill.feix}: {skill.grasp_type})"
+            ),
+            "target_object_name": _param(record.object.key, "string", "object name"),
+            "target_object_attribute": _param(
+                ", ".join(record.demonstration.parse.attributes), "string", "attributes"
+            ),
+            "object_upright_direction": _param([0, 0, 1], "vector", "object upright axis", [0, 0, 1]),
+        }
+    if kind in (Skill.PICK, Skill.OPEN):
+        out = {
+            "detach_direction": _param(_v(skill.detach_direction), "vector", "detach direction", [0, 0, 1]),
+            "start_position": _param(start, "vector", "start (m)"),
+        }
+        if kind is Skill.OPEN:
+            out["end_position"] = _param(end, "vector", "end (m)")
+        return out
+    if kind in (Skill.BRING, Skill.WIPE):
+        out = {"start_position": _param(start, "vector", "start (m)"), "end_position": _param(end, "vector", "end (m)")}
+        if kind is Skill.WIPE:
+            stroke = [_v(w.pose.position) for w in skill.waypoints]
+            out["hand_trajectory"] = _param(stroke, "vector", "wiping stroke (m)")
+        return out
+    if kind is Skill.PLACE:
+        return {
+            "attach_direction": _param(_v(skill.attach_direction), "vector", "attach direction", [0, 0, -1]),
+            "start_position": _param(start, "vector", "start (m)"),
+        }
+    if kind is Skill.ROTATE:
+        centre = _v(skill.rotation_center_m)
+        radius = sum((a - b) ** 2 for a, b in zip(start, centre, strict=True)) ** 0.5
+        return {
+            "hand_trajectory": _param([_v(w.pose.position) for w in skill.waypoints], "vector", "hand path (m)"),
+            "rotation_axis": _param(_v(skill.rotation_axis), "vector", "rotation axis", [0, 0, 1]),
+            "rotation_center_position": _param(centre, "vector", "rotation centre (m)"),
+            "rotation_radius": _param(round(radius, 6), "float", "rotation radius (m)"),
+            "start_position": _param(start, "vector", "start (m)"),
+            "end_position": _param(end, "vector", "end (m)"),
+        }
+    return {  # RELEASE
+        "depart_direction": _param(_v(skill.depart_direction), "vector", "depart direction", [0, 0, 1]),
+        "end_position": _param(end, "vector", "end (m)"),
+    }
+
+
+def to_tasqsym(record: SkillRecord) -> dict:
+    side = record.robot.laterality
+    target = record.object.key.replace("_", " ")
     nodes = []
-    for skill in record["skills"]:
-        kind = skill["skill"]
-        if kind == "GRASP":
-            coarse = skill["coarse_class"].lower()
+    for skill in record.skills:
+        kind = skill.skill
+        if kind is Skill.GRASP:
+            coarse = skill.coarse_class.lower()
             nodes.append(
                 {
                     "Node": "GRASP",
                     "@grasp_type": "power" if coarse == "hook" else coarse,
                     "@hand_laterality": side,
-                    "@target": target,
-                    "@approach_direction": skill["approach_direction"],
-                    "@context": f"move the {side} hand to grasp the {target.replace('_', ' ')} using a "
-                    f"{skill['grasp_type'].replace('_', ' ')} grasp ({coarse})",
+                    "@target": record.object.key,
+                    "@approach_direction": _v(skill.approach_direction),
+                    "@context": f"move the {side} hand to grasp the {target} using a "
+                    f"{skill.grasp_type.replace('_', ' ')} grasp ({coarse})",
                 }
             )
-        elif kind in ("PICK", "OPEN"):
+        elif kind in (Skill.PICK, Skill.OPEN):
+            action = "pull" if kind is Skill.OPEN else "lift"
             nodes.append(
-                {
-                    "Node": "PICK",
-                    "@detach_direction": skill["detach_direction"],
-                    "@context": f"{'pull' if kind == 'OPEN' else 'lift'} the {target.replace('_', ' ')}",
-                }
+                {"Node": "PICK", "@detach_direction": _v(skill.detach_direction), "@context": f"{action} the {target}"}
             )
-        elif kind in ("BRING", "ROTATE", "WIPE"):
-            for wp in skill["waypoints"]:
-                nodes.append(
-                    {
-                        "Node": "BRING",
-                        "@destination": wp["pose"]["position"],
-                        "@frame": record["frame"],
-                        "@orientation": wp["pose"]["quaternion_wxyz"],
-                        "@context": f"{kind.lower()}: {wp['name']} (orientation w, x, y, z)",
-                    }
-                )
-        elif kind == "PLACE":
+        elif kind in (Skill.BRING, Skill.ROTATE, Skill.WIPE):
+            nodes += [_bring(record, wp, f"{kind.value.lower()}: {wp.name}") for wp in skill.waypoints]
+        elif kind is Skill.PLACE:
+            nodes.append(_bring(record, skill.waypoints[0], "move above the destination"))
             nodes.append(
-                {
-                    "Node": "BRING",
-                    "@destination": skill["waypoints"][0]["pose"]["position"],
-                    "@frame": record["frame"],
-                    "@orientation": skill["waypoints"][0]["pose"]["quaternion_wxyz"],
-                    "@context": "move above the destination (orientation w, x, y, z)",
-                }
+                {"Node": "PLACE", "@attach_direction": _v(skill.attach_direction), "@context": f"put the {target} down"}
             )
-            nodes.append(
-                {
-                    "Node": "PLACE",
-                    "@attach_direction": skill["attach_direction"],
-                    "@context": f"put the {target.replace('_', ' ')} down",
-                }
-            )
-        elif kind == "RELEASE":
+        elif kind is Skill.RELEASE:
             nodes.append(
                 {
                     "Node": "RELEASE",
-                    "@depart_direction": skill["depart_direction"],
-                    "@context": f"release the {target.replace('_', ' ')} and move the hand away",
+                    "@depart_direction": _v(skill.depart_direction),
+                    "@context": f"release the {target} and move the hand away",
                 }
             )
     return {"root": {"BehaviorTree": {"ID": "MainTree", "Tree": [{"Sequence": nodes}]}}}
+
+
+def _bring(record: SkillRecord, wp, context: str) -> dict:
+    return {
+        "Node": "BRING",
+        "@destination": _v(wp.pose.position),
+        "@frame": record.frame,
+        "@orientation": _v(wp.pose.quaternion_wxyz),
+        "@context": f"{context} (orientation w, x, y, z)",
+    }
 
 
 def _vector3(v) -> dict:
     return {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}
 
 
-def to_moveit(record: dict) -> list[dict]:
-    grasp = next(s for s in record["skills"] if s["skill"] == "GRASP")
-    release = next((s for s in record["skills"] if s["skill"] == "RELEASE"), None)
-    pick = next((s for s in record["skills"] if s["skill"] == "PICK"), None)
-    frame = record["frame"]
-    w, x, y, z = grasp["grasp_pose"]["quaternion_wxyz"]
-    header = {"frame_id": frame}
-    pre, closed = grasp["pregrasp_hand"], grasp["grasp_hand"]
-    retreat = pick["detach_direction"] if pick else [-v for v in grasp["approach_direction"]]
+def to_moveit(record: SkillRecord) -> list[dict]:
+    grasp = record.grasp
+    if grasp is None:
+        raise InputError("the record has no GRASP skill (infeasible plan): nothing to export to MoveIt")
+    release, pick = record.first(Skill.RELEASE), record.first(Skill.PICK)
+    header = {"frame_id": record.frame}
+    w, x, y, z = grasp.grasp_pose.quaternion_wxyz
+    pre, closed = grasp.pregrasp_hand, grasp.grasp_hand
+    efforts = _v(closed.efforts or [])
+    retreat = _v(pick.detach_direction) if pick else [-v for v in grasp.approach_direction]
     return [
         {
-            "id": f"{record['object']['key']}_{grasp['grasp_type']}",
+            "id": f"{record.object.key}_{grasp.grasp_type}",
             "pre_grasp_posture": {
-                "joint_names": pre["joint_names"],
-                "points": [{"positions": pre["positions"], "time_from_start": {"sec": 0, "nanosec": 0}}],
+                "joint_names": list(pre.joint_names),
+                "points": [{"positions": _v(pre.positions), "time_from_start": {"sec": 0, "nanosec": 0}}],
             },
             "grasp_posture": {
-                "joint_names": closed["joint_names"],
+                "joint_names": list(closed.joint_names),
                 "points": [
-                    {
-                        "positions": closed["positions"],
-                        "efforts": closed.get("efforts", []),
-                        "time_from_start": {"sec": 1, "nanosec": 0},
-                    }
+                    {"positions": _v(closed.positions), "efforts": efforts, "time_from_start": {"sec": 1, "nanosec": 0}}
                 ],
             },
             "grasp_pose": {
                 "header": header,
                 "pose": {
-                    "position": _vector3(grasp["grasp_pose"]["position"]),
-                    "orientation": {"x": x, "y": y, "z": z, "w": w},
+                    "position": _vector3(grasp.grasp_pose.position),
+                    "orientation": {"x": float(x), "y": float(y), "z": float(z), "w": float(w)},
                 },
             },
-            "grasp_quality": float(record["recognition"]["posterior"].get(grasp["grasp_type"], 0.0)),
+            "grasp_quality": float(record.recognition.posterior.get(grasp.grasp_type, 0.0)),
             "pre_grasp_approach": {
-                "direction": {"header": header, "vector": _vector3(grasp["approach_direction"])},
-                "desired_distance": float(grasp["standoff_m"]),
-                "min_distance": 0.5 * grasp["standoff_m"],
+                "direction": {"header": header, "vector": _vector3(grasp.approach_direction)},
+                "desired_distance": float(grasp.standoff_m),
+                "min_distance": 0.5 * grasp.standoff_m,
             },
             "post_grasp_retreat": {
                 "direction": {"header": header, "vector": _vector3(retreat)},
@@ -239,29 +231,27 @@ def to_moveit(record: dict) -> list[dict]:
             "post_place_retreat": {
                 "direction": {
                     "header": header,
-                    "vector": _vector3(release["depart_direction"] if release else [0, 0, 1]),
+                    "vector": _vector3(release.depart_direction if release else [0, 0, 1]),
                 },
                 "desired_distance": 0.1,
                 "min_distance": 0.05,
             },
-            "max_contact_force": float(max(closed.get("efforts", [0.0]) or [0.0])),
-            "allowed_touch_objects": [record["object"]["key"]],
+            "max_contact_force": float(max(efforts or [0.0])),
+            "allowed_touch_objects": [record.object.key],
         }
     ]
 
 
-def export(record: dict, fmt: str) -> str:
+def export(record: SkillRecord, fmt: str) -> str:
     """The record in ``fmt`` as text."""
     if fmt not in FORMATS:
         raise InputError(f"unknown export format {fmt!r} (choose from {', '.join(FORMATS)})")
     if fmt == "moveit":
-        grasp = next((s for s in record["skills"] if s["skill"] == "GRASP"), None)
-        if grasp is None:
-            raise InputError("the record has no GRASP skill (infeasible plan): nothing to export to MoveIt")
+        moveit = to_moveit(record)
         head = (
             f"# moveit_msgs/Grasp list exported by lfo; grasp_pose is of the tool frame "
-            f"{record['robot']['tool_frame']!r} in {record['frame']!r}\n"
+            f"{record.robot.tool_frame!r} in {record.frame!r}\n"
         )
-        return head + dump_yaml(to_moveit(record))
+        return head + dump_yaml(moveit)
     data = to_ites(record) if fmt == "ites" else to_tasqsym(record)
     return json.dumps(data, indent=2) + "\n"

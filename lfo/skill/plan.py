@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
+from lfo.skill.record import Skill
 from lfo_base.errors import InputError
 from lfo_base.poses import rotation_about
 
@@ -23,17 +24,17 @@ LIFT = 0.10  # m, along the detach direction
 RETREAT = 0.10  # m, along the depart direction
 WIPE_STROKE = 0.10  # m, either side
 UP = np.array([0.0, 0.0, 1.0])
-TASK_SKILLS = {
+TASK_SKILLS = {  # the steps between GRASP and RELEASE; pour is a ROTATE about a horizontal axis
     "grasp": [],
-    "pick": ["PICK"],
-    "bring": ["PICK", "BRING"],
-    "place": ["PICK", "PLACE"],
-    "rotate": ["PICK", "ROTATE"],
-    "pour": ["PICK", "POUR"],
-    "wipe": ["WIPE"],
-    "open": ["OPEN"],
+    "pick": [Skill.PICK],
+    "bring": [Skill.PICK, Skill.BRING],
+    "place": [Skill.PICK, Skill.PLACE],
+    "rotate": [Skill.PICK, Skill.ROTATE],
+    "pour": [Skill.PICK, Skill.ROTATE],
+    "wipe": [Skill.WIPE],
+    "open": [Skill.OPEN],
     "release": [],
-    "unknown": ["PICK"],
+    "unknown": [Skill.PICK],
 }
 
 
@@ -47,8 +48,8 @@ class Waypoint:
 
 
 @dataclass
-class SkillStep:
-    skill: str
+class PlannedStep:
+    skill: Skill
     params: dict
     waypoints: list[Waypoint]
 
@@ -61,7 +62,7 @@ class Plan:
     feasible: bool
     candidate: GraspCandidate | None
     rejected: list[dict]
-    steps: list[SkillStep]
+    steps: list[PlannedStep]
     hand_open: dict[str, float]
     hand_closed: dict[str, float]
     flags: list[str] = field(default_factory=list)
@@ -83,7 +84,7 @@ def _at(pose: pin.SE3, position) -> pin.SE3:
 
 def manipulation(
     task: str, candidate: GraspCandidate, obj_position: np.ndarray, destination: np.ndarray, base_position: np.ndarray
-) -> list[SkillStep]:
+) -> list[PlannedStep]:
     """The steps after GRASP for ``task`` (LfO task names), ending with RELEASE; positions in m."""
     grasp, a = candidate.pose, candidate.approach
     p = grasp.translation
@@ -91,63 +92,65 @@ def manipulation(
     toward = np.append(toward / (np.linalg.norm(toward) or 1.0), 0.0)
     side = np.cross(UP, toward)
     offset = p - obj_position
-    steps: list[SkillStep] = []
+    steps: list[PlannedStep] = []
     held = grasp
     for skill in TASK_SKILLS[task]:
-        if skill == "PICK":
+        if skill is Skill.PICK:
             held = _at(grasp, p + LIFT * UP)
             steps.append(
-                SkillStep(
-                    "PICK", {"detach_direction": UP.tolist(), "distance_m": LIFT}, [Waypoint("lift", held, "closed")]
+                PlannedStep(
+                    skill, {"detach_direction": UP.tolist(), "distance_m": LIFT}, [Waypoint("lift", held, "closed")]
                 )
             )
-        elif skill == "BRING":
+        elif skill is Skill.BRING:
             held = _at(grasp, destination + offset + LIFT * UP)
-            steps.append(SkillStep("BRING", {"destination_m": destination.tolist()}, [Waypoint("carry", held, "closed")]))
-        elif skill == "PLACE":
+            steps.append(PlannedStep(skill, {"destination_m": destination.tolist()}, [Waypoint("carry", held, "closed")]))
+        elif skill is Skill.PLACE:
             above, held = _at(grasp, destination + offset + LIFT * UP), _at(grasp, destination + offset)
             steps.append(
-                SkillStep(
-                    "PLACE",
+                PlannedStep(
+                    skill,
                     {"attach_direction": (-UP).tolist(), "destination_m": destination.tolist()},
                     [Waypoint("above destination", above, "closed"), Waypoint("lower", held, "closed")],
                 )
             )
-        elif skill in ("ROTATE", "POUR"):
-            axis = UP if skill == "ROTATE" else side
+        elif skill is Skill.ROTATE:
+            pour = task == "pour"
+            axis = side if pour else UP
             centre = obj_position + LIFT * UP
             angles = (math.radians(45), math.radians(90))
+            name = "pour" if pour else "rotate"
             wps = [
-                Waypoint(f"{skill.lower()} {math.degrees(angle):.0f} deg", _turned(held, axis, centre, angle), "closed")
+                Waypoint(f"{name} {math.degrees(angle):.0f} deg", _turned(held, axis, centre, angle), "closed")
                 for angle in angles
             ]
             params = {
                 "rotation_axis": axis.tolist(),
                 "rotation_center_m": centre.tolist(),
                 "angle_rad": angles[-1],
-                "pour": skill == "POUR",
+                "pour": pour,
             }
-            steps.append(SkillStep("ROTATE", params, wps))
+            steps.append(PlannedStep(skill, params, wps))
             held = wps[-1].pose
-            if skill == "POUR":  # upright again before letting go
+            if pour:  # upright again before letting go
                 held = _at(grasp, p + LIFT * UP)
                 wps.append(Waypoint("upright", held, "closed"))
-        elif skill == "WIPE":
+        elif skill is Skill.WIPE:
             wps = [
                 Waypoint("wipe +", _at(grasp, p + WIPE_STROKE * side), "closed"),
                 Waypoint("wipe -", _at(grasp, p - WIPE_STROKE * side), "closed"),
                 Waypoint("wipe end", grasp, "closed"),
             ]
-            steps.append(SkillStep("WIPE", {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
-        elif skill == "OPEN":
+            steps.append(PlannedStep(skill, {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
+        elif skill is Skill.OPEN:
             held = _at(grasp, p - LIFT * a)
             steps.append(
-                SkillStep("OPEN", {"detach_direction": (-a).tolist(), "distance_m": LIFT}, [Waypoint("pull", held, "closed")])
+                PlannedStep(skill, {"detach_direction": (-a).tolist(), "distance_m": LIFT}, [Waypoint("pull", held, "closed")])
             )
     depart = -(held.rotation @ grasp.rotation.T @ a)  # back the way the hand came, turned with the hand
     steps.append(
-        SkillStep(
-            "RELEASE",
+        PlannedStep(
+            Skill.RELEASE,
             {"depart_direction": depart.tolist(), "distance_m": RETREAT},
             [
                 Waypoint("open hand", held, "open"),
@@ -226,7 +229,7 @@ def plan_skill(
             Waypoint("grasp", candidate.pose, "closed"),
         ]
         steps = [
-            SkillStep("GRASP", {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, grasp_wps)
+            PlannedStep(Skill.GRASP, {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, grasp_wps)
         ]
         steps += manipulation(task, candidate, scene.pose.translation, destination, base)
         seed, failure = robot.home, None

@@ -1,36 +1,327 @@
 """The skill record: one demonstration turned into a grasp-then-manipulate robot skill.
 
-A versioned YAML (or JSON) document whose schema is ``lfo/data/skill_record.schema.yaml``:
-the demonstration (instruction, parse, image path and SHA-256, where the object pose came
-from), the recognition (method, p(g|i), affordance match and distribution, fused
-posterior, chosen grasp type, flags), the robot and hand, the object and its pose, and an
-ordered list of skills (GRASP, then the task's PICK/BRING/PLACE/ROTATE/WIPE/OPEN, then
-RELEASE) with their parameters and waypoints, each with its IK solution. Units are SI,
-poses are in the robot base frame, quaternions are (w, x, y, z).
+A versioned YAML (or JSON) document (``format: lfo-skill-record``, version 1) typed by
+:class:`SkillRecord`: the demonstration (instruction, parse, image path and SHA-256, where
+the object pose came from), the recognition (method, p(g|i), affordance match and
+distribution, fused posterior, chosen grasp type, flags), the robot (with its robot file's
+path and digest) and hand, the object and its pose, and an ordered list of skills (GRASP,
+then the task's PICK/BRING/PLACE/ROTATE/WIPE/OPEN, then RELEASE) with their parameters
+and waypoints, each with its IK solution. Units are SI, poses are in the robot base
+frame, quaternions are (w, x, y, z). The JSON Schema for other tools,
+``lfo/data/skill_record.schema.json``, is generated from these models
+(``python -m lfo.skill.record``). Timings are written only when asked for.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import math
-from functools import lru_cache
+import sys
+from enum import StrEnum
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
+
+import pinocchio as pin
+from pydantic import Field, StrictBool, StrictStr, model_validator
 
 from lfo import __version__
 from lfo_base.atomic import write_atomic
-from lfo_base.errors import InputError, ValidationError
-from lfo_base.poses import quaternion_wxyz
-from lfo_base.yamlio import dump_yaml, load_package_yaml, load_yaml_file, read_json_file
+from lfo_base.errors import InputError, NotFoundError
+from lfo_base.models import (
+    Count,
+    FileModel,
+    Name,
+    NonNegative,
+    Number,
+    UnitQuaternion,
+    UnitVec3,
+    Vec3,
+    field_error,
+    parse_model,
+)
+from lfo_base.poses import pose_from_wxyz, quaternion_wxyz
+from lfo_base.yamlio import dump_yaml, load_yaml_file, read_json_file
 
 FORMAT = "lfo-skill-record"
 VERSION = 1
+SCHEMA_FILE = Path(__file__).resolve().parent.parent / "data" / "skill_record.schema.json"
+Probability = Annotated[Number, Field(ge=0, le=1)]
+Distribution = dict[Name, Probability]
+Digest = Annotated[StrictStr, Field(pattern="^[0-9a-f]{64}$")]
+Task = Literal["grasp", "pick", "bring", "place", "release", "open", "rotate", "pour", "wipe", "unknown"]
 
 
-@lru_cache(maxsize=1)
-def schema() -> dict:
-    return load_package_yaml("lfo", "skill_record.schema.yaml")
+class Skill(StrEnum):
+    """The skills of a record, in the Microsoft LfO vocabulary."""
+
+    GRASP = "GRASP"
+    PICK = "PICK"
+    BRING = "BRING"
+    PLACE = "PLACE"
+    ROTATE = "ROTATE"
+    WIPE = "WIPE"
+    OPEN = "OPEN"
+    RELEASE = "RELEASE"
+
+
+def _none_left_out(value: Any) -> bool:
+    return value is None
+
+
+class PoseRecord(FileModel):
+    """A pose in the robot base frame: position (m) and unit quaternion (w, x, y, z)."""
+
+    position: Vec3
+    quaternion_wxyz: UnitQuaternion
+
+    @classmethod
+    def of(cls, pose: pin.SE3) -> PoseRecord:
+        """The pose as written in records (position to 1 um, quaternion to 1e-8)."""
+        return cls(
+            position=tuple(round(float(v), 6) for v in pose.translation),
+            quaternion_wxyz=tuple(round(float(v), 8) for v in quaternion_wxyz(pose)),
+        )
+
+    def se3(self) -> pin.SE3:
+        return pose_from_wxyz(self.position, self.quaternion_wxyz)
+
+
+class IKRecord(FileModel):
+    converged: StrictBool
+    position_error_m: NonNegative
+    rotation_error_rad: NonNegative
+    iterations: Count = 0
+    restarts: Count = 0
+    backend: Literal["pinocchio", "mink"]
+    reason: StrictStr | None = None
+    seconds: NonNegative | None = Field(default=None, exclude_if=_none_left_out)  # only with --timings
+
+
+class WaypointRecord(FileModel):
+    name: Name
+    pose: PoseRecord
+    hand: Literal["open", "closed"]
+    q: list[Number]  # every joint of the robot, in robot.joint_names order (rad or m)
+    ik: IKRecord
+
+
+class HandPosture(FileModel):
+    joint_names: list[Name]
+    positions: list[Number]  # rad or m
+    efforts: list[NonNegative] | None = Field(default=None, exclude_if=_none_left_out)  # N or N m, 0: none given
+
+    @model_validator(mode="after")
+    def _lengths(self) -> HandPosture:
+        for name in ("positions", "efforts"):
+            values = getattr(self, name)
+            if values is not None and len(values) != len(self.joint_names):
+                raise field_error(name, f"has {len(values)} values for {len(self.joint_names)} joint names")
+        return self
+
+
+class _Step(FileModel):
+    waypoints: Annotated[list[WaypointRecord], Field(min_length=1)]
+
+
+class GraspSkill(_Step):
+    skill: Literal[Skill.GRASP]
+    grasp_type: Name
+    feix: Count
+    coarse_class: Literal["Hook", "Power", "Precision"]
+    grasp_class: Name
+    approximated: StrictStr | None = None
+    grip: StrictStr
+    span_m: NonNegative
+    approach_direction: UnitVec3
+    standoff_m: NonNegative
+    pregrasp_pose: PoseRecord
+    grasp_pose: PoseRecord
+    pregrasp_hand: HandPosture
+    grasp_hand: HandPosture
+
+
+class DetachSkill(_Step):
+    """PICK (lift) or OPEN (pull along the approach)."""
+
+    skill: Literal[Skill.PICK, Skill.OPEN]
+    detach_direction: UnitVec3
+    distance_m: NonNegative
+
+
+class BringSkill(_Step):
+    skill: Literal[Skill.BRING]
+    destination_m: Vec3
+
+
+class PlaceSkill(_Step):
+    skill: Literal[Skill.PLACE]
+    attach_direction: UnitVec3
+    destination_m: Vec3
+
+
+class RotateSkill(_Step):
+    skill: Literal[Skill.ROTATE]
+    rotation_axis: UnitVec3
+    rotation_center_m: Vec3
+    angle_rad: Number
+    pour: StrictBool = False
+
+
+class WipeSkill(_Step):
+    skill: Literal[Skill.WIPE]
+    stroke_direction: UnitVec3
+    stroke_m: NonNegative
+
+
+class ReleaseSkill(_Step):
+    skill: Literal[Skill.RELEASE]
+    depart_direction: UnitVec3
+    distance_m: NonNegative
+
+
+SkillStep = Annotated[
+    GraspSkill | DetachSkill | BringSkill | PlaceSkill | RotateSkill | WipeSkill | ReleaseSkill,
+    Field(discriminator="skill"),
+]
+
+
+class Units(FileModel):
+    length: Literal["m"] = "m"
+    angle: Literal["rad"] = "rad"
+    time: Literal["s"] = "s"
+
+
+class MatchCandidate(FileModel):
+    key: Name
+    score: Number
+
+
+class MatchRecord(FileModel):
+    """How an object name was found in the affordance database (see :mod:`lfo.matching`)."""
+
+    query: StrictStr
+    key: StrictStr | None
+    method: StrictStr
+    score: Number
+    span: StrictStr | None = None
+    matched: StrictStr | None = None
+    candidates: list[MatchCandidate] = []
+
+
+class ActionRecord(FileModel):
+    verb: StrictStr | None
+    task: Task
+    object: StrictStr | None
+    destination: StrictStr | None = None
+    source: StrictStr | None = None
+
+
+class ParseRecord(FileModel):
+    """The parsed instruction (:meth:`lfo.parsing.ParsedInstruction.to_dict`)."""
+
+    text: StrictStr
+    verb: StrictStr | None
+    task: Task
+    object: StrictStr | None
+    object_key: StrictStr | None = None
+    attributes: list[StrictStr] = []
+    destination: StrictStr | None = None
+    source: StrictStr | None = None
+    instrument: StrictStr | None = None
+    laterality: Literal["left", "right"] | None = None
+    object_match: MatchRecord | None = None
+    destination_match: MatchRecord | None = None
+    actions: list[ActionRecord] = []
+
+
+class ImageRecord(FileModel):
+    path: StrictStr
+    sha256: Digest
+
+
+class Demonstration(FileModel):
+    instruction: StrictStr
+    parse: ParseRecord
+    image: ImageRecord | None
+    object_pose_source: StrictStr
+
+
+class Recognition(FileModel):
+    model: StrictStr | None = None
+    method: Literal["cnn", "cnn+varied", "cnn+uniform", "given"]
+    kind: Literal["varied", "uniform"] | None = None
+    p_image: Distribution
+    match: MatchRecord | None = None
+    affordance: Distribution | None = None
+    posterior: Distribution
+    grasp_type: Name
+    flags: list[StrictStr] = []
+
+
+class RobotRecord(FileModel):
+    name: Name
+    hand: Name  # the grasp map: a shipped hand's name or the path of a grasp-map file
+    tool_frame: Name
+    joint_names: list[Name]  # the order of every waypoint's q
+    laterality: Literal["right", "left"] = "right"
+    file: StrictStr | None = None  # the robot file, as given (None: a shipped robot, by name)
+    digest: Digest | None = None  # SHA-256 of the robot file and its URDFs when the record was made
+
+
+class ObjectRecord(FileModel):
+    key: Name
+    shape: Name
+    size_m: Vec3
+    pose: PoseRecord  # object frame in the robot base frame
+    table_height_m: Number
+
+
+class RejectedCandidate(FileModel):
+    rank: Count
+    candidate: StrictStr
+    reason: StrictStr
+
+
+class SkillRecord(FileModel):
+    """A skill record; see the module docstring."""
+
+    format: Literal["lfo-skill-record"] = FORMAT
+    version: Literal[1] = VERSION
+    units: Units = Units()
+    quaternion_order: Literal["wxyz"] = "wxyz"
+    frame: Name  # the robot base frame every pose is expressed in
+    created_by: StrictStr = f"lfo {__version__}"
+    demonstration: Demonstration
+    recognition: Recognition
+    robot: RobotRecord
+    object: ObjectRecord
+    feasible: StrictBool
+    flags: list[StrictStr] = []
+    rejected_candidates: list[RejectedCandidate] = []
+    skills: list[SkillStep]
+    timings: dict[Name, NonNegative] | None = Field(default=None, exclude_if=_none_left_out)  # s, with --timings
+
+    @model_validator(mode="after")
+    def _one_grasp(self) -> SkillRecord:
+        grasps = [i for i, s in enumerate(self.skills) if s.skill is Skill.GRASP]
+        if len(grasps) > 1:
+            raise field_error(("skills", grasps[1]), "a record holds at most one GRASP")
+        if self.feasible and grasps != [0]:
+            raise field_error("skills", "a feasible record starts with its GRASP")
+        return self
+
+    @property
+    def grasp(self) -> GraspSkill | None:
+        """The GRASP skill (None in an infeasible record)."""
+        return next((s for s in self.skills if s.skill is Skill.GRASP), None)
+
+    def first(self, skill: Skill):
+        """The first step of kind ``skill``, or None."""
+        return next((s for s in self.skills if s.skill is skill), None)
+
+    def to_data(self) -> dict:
+        """Plain data (lists, numbers, text) as written to YAML and JSON."""
+        return self.model_dump(mode="json", by_alias=True)
 
 
 def sha256_of(path: str | Path) -> str:
@@ -41,173 +332,60 @@ def sha256_of(path: str | Path) -> str:
     return digest.hexdigest()
 
 
-def _pose(pose) -> dict:
-    return {
-        "position": [round(float(v), 6) for v in pose.translation],
-        "quaternion_wxyz": [round(float(v), 8) for v in quaternion_wxyz(pose)],
-    }
+def validate(data: Any, source: str) -> SkillRecord:
+    """``data`` (plain YAML/JSON data) as a record; the first problem is reported with its field path."""
+    if isinstance(data, SkillRecord):
+        return data
+    if not isinstance(data, dict):
+        raise InputError(f"{source}: not a skill record (expected a mapping)")
+    return parse_model(SkillRecord, data, source)
 
 
-def _round(values) -> list[float]:
-    return [round(float(v), 7) for v in values]
-
-
-def build_record(
-    *,
-    instruction: str,
-    parse: dict,
-    image: str | None,
-    pose_source: str,
-    recognition: dict,
-    robot,
-    plan,
-    obj,
-    scene,
-    taxonomy,
-) -> dict:
-    """The record of one planned demonstration (plain data, ready for YAML or JSON)."""
-    grasp_type = taxonomy[plan.grasp_type]
-    hand_joints = list(robot.spec.hand_joints)
-    skills = []
-    for step in plan.steps:
-        entry: dict[str, Any] = {"skill": step.skill}
-        if step.skill == "GRASP":
-            candidate = plan.candidate
-            grasp_map_posture = plan.hand_closed
-            entry.update(
-                {
-                    "grasp_type": grasp_type.id,
-                    "feix": grasp_type.feix,
-                    "coarse_class": grasp_type.lfo_class,
-                    "grasp_class": grasp_type.grasp_class,
-                    "approximated": plan.approximated,
-                    "grip": candidate.label,
-                    "span_m": round(candidate.span, 6),
-                    "approach_direction": _round(candidate.approach),
-                    "standoff_m": step.params["standoff_m"],
-                    "pregrasp_pose": _pose(candidate.pregrasp),
-                    "grasp_pose": _pose(candidate.pose),
-                    "pregrasp_hand": {
-                        "joint_names": hand_joints,
-                        "positions": _round(plan.hand_open[j] for j in hand_joints),
-                    },
-                    "grasp_hand": {
-                        "joint_names": hand_joints,
-                        "positions": _round(grasp_map_posture[j] for j in hand_joints),
-                        "efforts": _round(plan.hand_efforts.get(j, 0.0) for j in hand_joints),
-                    },
-                }
-            )
-        else:
-            entry.update({k: (_round(v) if isinstance(v, list) else v) for k, v in step.params.items()})
-        entry["waypoints"] = [
-            {
-                "name": wp.name,
-                "pose": _pose(wp.pose),
-                "hand": wp.hand,
-                "q": _round(wp.q),
-                "ik": {
-                    "converged": bool(wp.ik.converged),
-                    "position_error_m": float(wp.ik.position_error),
-                    "rotation_error_rad": float(wp.ik.rotation_error),
-                    "iterations": int(wp.ik.iterations),
-                    "seconds": round(float(wp.ik.seconds), 6),
-                    "backend": wp.ik.backend,
-                    "reason": wp.ik.reason,
-                },
-            }
-            for wp in step.waypoints
-        ]
-        skills.append(entry)
-    return {
-        "format": FORMAT,
-        "version": VERSION,
-        "units": {"length": "m", "angle": "rad", "time": "s"},
-        "quaternion_order": "wxyz",
-        "frame": f"{robot.name} base",
-        "created_by": f"lfo {__version__}",
-        "demonstration": {
-            "instruction": instruction,
-            "parse": parse,
-            "image": {"path": str(image), "sha256": sha256_of(image)} if image else None,
-            "object_pose_source": pose_source,
-        },
-        "recognition": recognition,
-        "robot": {
-            "name": robot.name,
-            "hand": robot.spec.hand,
-            "tool_frame": robot.spec.tool_frame,
-            "joint_names": [robot.model.names[j] for j in range(1, robot.model.njoints)],
-            "laterality": parse.get("laterality") or "right",
-        },
-        "object": {
-            "key": obj.key,
-            "shape": obj.shape,
-            "size_m": _round(obj.size),
-            "pose": _pose(scene.pose),
-            "table_height_m": float(scene.table_height),
-        },
-        "feasible": bool(plan.feasible),
-        "flags": list(plan.flags) + list(recognition.get("flags", [])),
-        "rejected_candidates": plan.rejected,
-        "skills": skills,
-    }
-
-
-def validate(record: Any, source: str) -> dict:
-    """Check a record against the schema; the first problem is reported with its field path."""
-    import jsonschema
-
-    validator = jsonschema.Draft202012Validator(schema())
-    errors = sorted(validator.iter_errors(record), key=lambda e: list(e.absolute_path))
-    if errors:
-        first = errors[0]
-        where = (
-            "".join(
-                f"[{p}]" if isinstance(p, int) else (f".{p}" if i else str(p))
-                for i, p in enumerate(first.absolute_path)
-            )
-            or None
-        )
-        raise ValidationError(source, None, where, first.message)
-    bad = _non_finite(record, "")
-    if bad is not None:  # JSON Schema's "number" admits NaN and inf; a robot must never get one
-        raise ValidationError(source, None, bad, "is not a finite number")
-    return record
-
-
-def _non_finite(value: Any, where: str) -> str | None:
-    """Path of the first NaN or infinite number inside ``value``, else None."""
-    if isinstance(value, float):
-        return None if math.isfinite(value) else where
-    if isinstance(value, dict):
-        items = ((f"{where}.{k}" if where else str(k), v) for k, v in value.items())
-    elif isinstance(value, list):
-        items = ((f"{where}[{i}]", v) for i, v in enumerate(value))
-    else:
-        return None
-    for path, item in items:
-        found = _non_finite(item, path)
-        if found is not None:
-            return found
-    return None
-
-
-def save_record(record: dict, path: str | Path) -> Path:
-    """Validate, then write atomically: JSON for ``.json``, else YAML."""
-    validate(record, str(path))
+def save_record(record: SkillRecord, path: str | Path) -> Path:
+    """Write atomically: JSON for ``.json``, else YAML."""
     path = Path(path)
-    text = json.dumps(record, indent=2) + "\n" if path.suffix.lower() == ".json" else dump_yaml(record)
+    data = record.to_data()
+    text = json.dumps(data, indent=2) + "\n" if path.suffix.lower() == ".json" else dump_yaml(data)
     return write_atomic(path, text)
 
 
-def load_record(path: str | Path) -> dict:
+def load_record(path: str | Path) -> SkillRecord:
     """Load and validate a record (YAML or JSON)."""
     path = Path(path)
-    if path.suffix.lower() == ".json":
-        data = read_json_file(str(path), "skill record")
-    else:
-        data = load_yaml_file(path)
-    if not isinstance(data, dict):
-        raise InputError(f"{path}: not a skill record (expected a mapping)")
+    data = read_json_file(str(path), "skill record") if path.suffix.lower() == ".json" else load_yaml_file(path)
     return validate(data, str(path))
+
+
+def record_robot(record: SkillRecord, record_path: str | Path | None = None, warn=None):
+    """The robot a record was made for: its robot file (as recorded, else beside the record) or the
+    shipped robot it names. ``warn`` is told when the file changed since the record was made; a
+    robot whose joints are not the record's is refused."""
+    from robots.model import load_robot
+
+    given = record.robot.file
+    if given is None:
+        robot = load_robot(record.robot.name)
+    else:
+        path = Path(given)
+        if not path.is_file() and record_path is not None and (Path(record_path).parent / path.name).is_file():
+            path = Path(record_path).parent / path.name
+        if not path.is_file():
+            raise NotFoundError(f"robot file {given} of the record does not exist")
+        robot = load_robot(path)
+    if record.robot.digest is not None and robot.digest != record.robot.digest and warn is not None:
+        where = given or f"of the shipped robot {record.robot.name!r}"
+        warn(f"robot file {where} has changed since the record was made; using it as it is now")
+    if robot.joint_names != list(record.robot.joint_names):
+        raise InputError(f"robot {robot.name!r} now has other joints than the record's: it cannot show this record")
+    return robot
+
+
+def json_schema() -> dict:
+    """The JSON Schema (draft 2020-12) of :class:`SkillRecord`, as shipped in ``SCHEMA_FILE``."""
+    schema = SkillRecord.model_json_schema(mode="serialization")
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema", **schema}
+
+
+if __name__ == "__main__":  # python -m lfo.skill.record: write the shipped JSON Schema
+    write_atomic(SCHEMA_FILE, json.dumps(json_schema(), indent=1, sort_keys=True) + "\n", backup=False)
+    print(f"wrote {SCHEMA_FILE}", file=sys.stderr)

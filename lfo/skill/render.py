@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from lfo.skill.record import SkillRecord
 from lfo_base.mj import import_mujoco
 from lfo_base.poses import quaternion_wxyz
 
@@ -90,40 +91,33 @@ def _geom(part, mujoco):
     return kind, {"size": size, "pos": placement.translation.tolist(), "quat": quaternion_wxyz(placement).tolist()}
 
 
-def render_record(record: dict, out, size: int = 320):
-    """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled; ``size`` in pixels."""
+def render_record(record: SkillRecord, out, size: int = 320, *, record_path=None, warn=None):
+    """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled; ``size`` in pixels.
+
+    The robot comes from the record's robot file (or the shipped robot it names); ``warn`` is
+    told when that file changed since the record was made.
+    """
     import io
 
+    from PIL import Image, ImageDraw
+
+    from lfo.skill.record import record_robot
+    from lfo_base.atomic import write_atomic
     from lfo_base.errors import InputError
 
     if not 64 <= size <= 2048:
         raise InputError(f"--size must be between 64 and 2048 pixels, got {size}")
-
-    from PIL import Image, ImageDraw
-
-    from grasp_map.catalog import default_catalog
-    from lfo.skill.teach import generic_object
-    from lfo_base.atomic import write_atomic
-    from lfo_base.errors import InputError
-    from lfo_base.poses import pose_from_wxyz
-    from robots.model import load_robot
-
-    robot = load_robot(record["robot"]["name"])
-    obj_info = record["object"]
-    catalog = default_catalog()
-    obj = catalog[obj_info["key"]] if obj_info["key"] in catalog else generic_object(obj_info["key"])
-    pose = obj_info["pose"]
-    object_pose = pose_from_wxyz(pose["position"], pose["quaternion_wxyz"])
-    grasp = next((s for s in record["skills"] if s["skill"] == "GRASP"), None)
+    grasp = record.grasp
     if grasp is None:
         raise InputError("the record has no feasible grasp to render")
-    waypoints = grasp["waypoints"] + [record["skills"][-1]["waypoints"][0]]
-    renderer = RobotRenderer(robot, obj, object_pose, obj_info["table_height_m"], size)
+    robot = record_robot(record, record_path, warn)
+    waypoints = grasp.waypoints + [record.skills[-1].waypoints[0]]
+    renderer = RobotRenderer(robot, _record_object(record), record.object.pose.se3(), record.object.table_height_m, size)
     try:
         panels = []
         for wp in waypoints:
-            image = Image.fromarray(renderer.render(np.asarray(wp["q"])))
-            ImageDraw.Draw(image).text((6, 6), f"{robot.name}: {wp['name']}", fill=(255, 255, 255))
+            image = Image.fromarray(renderer.render(np.asarray(wp.q)))
+            ImageDraw.Draw(image).text((6, 6), f"{robot.name}: {wp.name}", fill=(255, 255, 255))
             panels.append(image)
     finally:
         renderer.close()
@@ -133,3 +127,14 @@ def render_record(record: dict, out, size: int = 320):
     buffer = io.BytesIO()
     sheet.save(buffer, format="PNG")
     return write_atomic(out, buffer.getvalue())
+
+
+def _record_object(record: SkillRecord):
+    """The record's object: the catalog's, stretched to the recorded size, or the generic stand-in."""
+    from grasp_map.catalog import default_catalog
+    from lfo.skill.teach import generic_object
+
+    catalog, key = default_catalog(), record.object.key
+    if key not in catalog:
+        return generic_object(key)
+    return catalog[key].scaled(tuple(np.divide(record.object.size_m, catalog[key].size)))

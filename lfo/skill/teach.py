@@ -8,6 +8,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from grasp_map.catalog import ObjectSpec
+from lfo.skill.record import (
+    GraspSkill,
+    HandPosture,
+    IKRecord,
+    PoseRecord,
+    Skill,
+    SkillRecord,
+    WaypointRecord,
+    sha256_of,
+)
 
 GENERIC_SIZE = 0.06  # m, the box that stands in for an object the catalog does not know
 
@@ -27,25 +37,27 @@ def generic_object(key: str, scale=(1.0, 1.0, 1.0)) -> ObjectSpec:
 
 @dataclass
 class Timings:
+    """Seconds spent in each stage of one demonstration."""
+
     parse: float = 0.0
     cnn: float = 0.0
     fusion: float = 0.0
     planning: float = 0.0
-    writing: float = 0.0
 
-    def as_dict(self) -> dict:
+    def as_dict(self) -> dict[str, float]:
         return {k: round(v, 6) for k, v in self.__dict__.items()}
 
 
 @dataclass
 class Teaching:
-    record: dict
+    record: SkillRecord
     grasp_type: str
     probability: float
-    feasible: bool
-    approach: list[float] | None
-    flags: list[str]
     timings: Timings = field(default_factory=Timings)
+
+    @property
+    def feasible(self) -> bool:
+        return self.record.feasible
 
 
 class Teacher:
@@ -60,28 +72,31 @@ class Teacher:
 
     def teach(
         self,
-        image: str,
+        image: str | None,
         instruction: str,
         robot_name: str,
         scene,
         *,
         kind: str = "varied",
         grasp_type: str | None = None,
+        timings: bool = False,
     ) -> Teaching:
-        """Parse, recognise (unless ``grasp_type`` is given), plan and build the record."""
-        from grasp_map.catalog import default_catalog
+        """Parse, recognise (unless ``grasp_type`` is given), plan and build the record.
+
+        ``robot_name`` is a shipped robot's name or a robot file. With ``timings`` the record
+        keeps the seconds of each stage and of every IK solve (they differ from run to run).
+        """
         from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
         from lfo.recognition.images import load_image
         from lfo.recognition.recognize import fuse_one
         from lfo.skill.plan import plan_skill
-        from lfo.skill.record import build_record
         from robots.model import load_robot
 
-        timings = Timings()
+        clock = Timings()
         t = time.perf_counter()
         parsed = parse_instruction(instruction, self.db)
-        timings.parse = time.perf_counter() - t
+        clock.parse = time.perf_counter() - t
         object_name = scene.object or parsed.object
         flags = []
         t = time.perf_counter()
@@ -90,10 +105,10 @@ class Teacher:
         else:
             p_model = np.full(len(self.recognizer.classes), 1.0 / len(self.recognizer.classes))
             flags.append("no image: p(g|i) uniform")
-        timings.cnn = time.perf_counter() - t
+        clock.cnn = time.perf_counter() - t
         t = time.perf_counter()
         result = fuse_one(self.recognizer, p_model, self.db, object_name, kind, str(image))
-        timings.fusion = time.perf_counter() - t
+        clock.fusion = time.perf_counter() - t
         recognition = result.to_dict()
         recognition.pop("image")
         recognition.pop("object")
@@ -103,68 +118,164 @@ class Teacher:
             recognition["method"] = "given"
             flags.append(f"grasp type given on the command line: {chosen}")
         recognition["grasp_type"] = chosen
-        catalog = default_catalog()
-        key = result.match.key if result.match is not None and result.match.found else None
-        if key is not None and key in catalog:
-            obj = catalog[key].scaled(scene.size_scale)
-        else:
-            label = key or (object_name or "object").strip().replace(" ", "_") or "object"
-            obj = generic_object(label, scene.size_scale)
-            what = f"object {object_name!r} is not in the object catalog" if object_name else "no object was named"
-            flags.append(f"{what}: planned on a {GENERIC_SIZE * 100:.0f} cm box stand-in")
+        obj = _object_for(result.match, object_name, scene, flags)
         if parsed.laterality == "left":
             flags.append("the instruction asks for the left hand; the sample robots have one (right) hand")
         robot = load_robot(robot_name)
         hand_map = hand_map_for(robot)
         t = time.perf_counter()
         plan = plan_skill(robot, hand_map, obj, scene, chosen, parsed.task, backend=self.backend)
-        timings.planning = time.perf_counter() - t
+        clock.planning = time.perf_counter() - t
         plan.flags = flags + plan.flags
         record = build_record(
             instruction=instruction,
             parse=parsed.to_dict(),
             image=image,
-            pose_source=scene.source,
             recognition=recognition,
             robot=robot,
+            hand=hand_map.hand if hand_map.source.startswith("grasp_map/data/") else hand_map.source,
             plan=plan,
             obj=obj,
             scene=scene,
             taxonomy=self.db.taxonomy,
+            timings=clock.as_dict() if timings else None,
         )
-        return Teaching(
-            record,
-            chosen,
-            float(result.posterior[chosen]),
-            plan.feasible,
-            plan.candidate.approach.tolist() if plan.candidate is not None else None,
-            record["flags"],
-            timings,
-        )
+        return Teaching(record, chosen, float(result.posterior[chosen]), clock)
+
+
+def _object_for(match, object_name: str | None, scene, flags: list[str]) -> ObjectSpec:
+    """The catalog object the instruction names (stretched as the scene says), or a flagged stand-in."""
+    from grasp_map.catalog import default_catalog
+
+    catalog = default_catalog()
+    key = match.key if match is not None and match.found else None
+    if key is not None and key in catalog:
+        return catalog[key].scaled(scene.size_scale)
+    label = key or (object_name or "object").strip().replace(" ", "_") or "object"
+    what = f"object {object_name!r} is not in the object catalog" if object_name else "no object was named"
+    flags.append(f"{what}: planned on a {GENERIC_SIZE * 100:.0f} cm box stand-in")
+    return generic_object(label, scene.size_scale)
+
+
+def _rounded(values) -> tuple[float, ...]:
+    return tuple(round(float(v), 7) for v in values)
+
+
+def _waypoint(wp, timings: bool) -> WaypointRecord:
+    ik = wp.ik
+    return WaypointRecord(
+        name=wp.name,
+        pose=PoseRecord.of(wp.pose),
+        hand=wp.hand,
+        q=list(_rounded(wp.q)),
+        ik=IKRecord(
+            converged=bool(ik.converged),
+            position_error_m=round(float(ik.position_error), 12),
+            rotation_error_rad=round(float(ik.rotation_error), 12),
+            iterations=int(ik.iterations),
+            restarts=int(ik.restarts),
+            backend=ik.backend,
+            reason=ik.reason,
+            seconds=round(float(ik.seconds), 6) if timings else None,
+        ),
+    )
+
+
+def _grasp_step(step, plan, robot, taxonomy, waypoints) -> GraspSkill:
+    grasp_type, candidate = taxonomy[plan.grasp_type], plan.candidate
+    hand_joints = list(robot.spec.hand_joints)
+    return GraspSkill(
+        skill=Skill.GRASP,
+        grasp_type=grasp_type.id,
+        feix=grasp_type.feix,
+        coarse_class=grasp_type.lfo_class,
+        grasp_class=grasp_type.grasp_class,
+        approximated=plan.approximated,
+        grip=candidate.label,
+        span_m=round(candidate.span, 6),
+        approach_direction=_rounded(candidate.approach),
+        standoff_m=step.params["standoff_m"],
+        pregrasp_pose=PoseRecord.of(candidate.pregrasp),
+        grasp_pose=PoseRecord.of(candidate.pose),
+        pregrasp_hand=HandPosture(joint_names=hand_joints, positions=list(_rounded(plan.hand_open[j] for j in hand_joints))),
+        grasp_hand=HandPosture(
+            joint_names=hand_joints,
+            positions=list(_rounded(plan.hand_closed[j] for j in hand_joints)),
+            efforts=list(_rounded(plan.hand_efforts.get(j, 0.0) for j in hand_joints)),
+        ),
+        waypoints=waypoints,
+    )
+
+
+def build_record(
+    *, instruction, parse, image, recognition, robot, hand, plan, obj, scene, taxonomy, timings=None
+) -> SkillRecord:
+    """The typed record of one planned demonstration; ``timings`` (s per stage) only when asked for."""
+    from lfo.skill.record import validate
+
+    skills = []
+    for step in plan.steps:
+        waypoints = [_waypoint(wp, timings is not None) for wp in step.waypoints]
+        if step.skill == Skill.GRASP:
+            skills.append(_grasp_step(step, plan, robot, taxonomy, waypoints))
+        else:
+            params = {k: (_rounded(v) if isinstance(v, list) else v) for k, v in step.params.items()}
+            skills.append({"skill": step.skill, **params, "waypoints": waypoints})
+    spec = robot.spec
+    data = {
+        "frame": f"{robot.name} base",
+        "demonstration": {
+            "instruction": instruction,
+            "parse": parse,
+            "image": {"path": str(image), "sha256": sha256_of(image)} if image else None,
+            "object_pose_source": scene.source,
+        },
+        "recognition": recognition,
+        "robot": {
+            "name": robot.name,
+            "hand": str(hand),
+            "tool_frame": spec.tool_frame,
+            "joint_names": robot.joint_names,
+            "laterality": parse.get("laterality") or "right",
+            "file": None if spec.file is None else str(spec.file),
+            "digest": robot.digest,
+        },
+        "object": {
+            "key": obj.key,
+            "shape": obj.shape,
+            "size_m": _rounded(obj.size),
+            "pose": PoseRecord.of(scene.pose),
+            "table_height_m": float(scene.table_height),
+        },
+        "feasible": bool(plan.feasible),
+        "flags": list(plan.flags) + list(recognition.get("flags", [])),
+        "rejected_candidates": plan.rejected,
+        "skills": skills,
+        "timings": timings,
+    }
+    return validate(data, "the new skill record")
 
 
 def summary_lines(t: Teaching) -> list[str]:
     rec = t.record
-    grasp = next((s for s in rec["skills"] if s["skill"] == "GRASP"), None)
+    grasp = rec.grasp
     lines = [
-        f"instruction: {rec['demonstration']['instruction']!r} -> task {rec['demonstration']['parse']['task']}, "
-        f"object {rec['object']['key']}",
-        f"grasp type: {t.grasp_type} (p = {t.probability:.2f}; {rec['recognition']['method']})",
+        f"instruction: {rec.demonstration.instruction!r} -> task {rec.demonstration.parse.task}, object {rec.object.key}",
+        f"grasp type: {t.grasp_type} (p = {t.probability:.2f}; {rec.recognition.method})",
     ]
-    top = sorted(rec["recognition"]["posterior"].items(), key=lambda kv: -kv[1])[:3]
+    top = sorted(rec.recognition.posterior.items(), key=lambda kv: -kv[1])[:3]
     lines.append("  top: " + ", ".join(f"{g} {p:.2f}" for g, p in top))
     if grasp is not None:
         lines.append(
-            f"robot {rec['robot']['name']}: feasible; grip {grasp['grip']}, approach "
-            f"{[round(v, 2) for v in grasp['approach_direction']]}, standoff {grasp['standoff_m']} m; "
-            f"skills {' -> '.join(s['skill'] for s in rec['skills'])}"
+            f"robot {rec.robot.name}: feasible; grip {grasp.grip}, approach "
+            f"{[round(v, 2) for v in grasp.approach_direction]}, standoff {grasp.standoff_m} m; "
+            f"skills {' -> '.join(s.skill.value for s in rec.skills)}"
         )
     else:
-        reasons = rec.get("rejected_candidates", [])
+        reasons = rec.rejected_candidates
         lines.append(
-            f"robot {rec['robot']['name']}: NOT feasible"
-            + (f" (last reason: {reasons[-1]['reason']})" if reasons else "")
+            f"robot {rec.robot.name}: NOT feasible" + (f" (last reason: {reasons[-1].reason})" if reasons else "")
         )
-    for flag in rec["flags"]:
+    for flag in rec.flags:
         lines.append(f"  flag: {flag}")
     return lines

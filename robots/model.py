@@ -159,7 +159,7 @@ class RobotSpec:
     limits: dict[str, tuple[float, float]]
     attach: HandMount | None
     source: str  # how errors name the file
-    file: Path | None  # the user's robot file; None for a shipped robot
+    file: Path | None  # the user's robot file as given (records keep it so); None for a shipped robot
     digest: str  # SHA-256 of the robot file and every URDF it builds from
 
 
@@ -238,7 +238,7 @@ def load_spec(name_or_path: str | os.PathLike) -> RobotSpec:
         path = Path(name).expanduser()
         text = read_user_text(path)
         spec = parse_spec(parse_yaml(text, name), name, path.resolve().parent, text)
-        return _with_file(spec, path.resolve())
+        return _with_file(spec, path)
     if name not in robot_names():
         raise NotFoundError(f"unknown robot {name!r} (known: {', '.join(robot_names())}; or give a robot file)")
     source = f"robots/data/{name}.yaml"

@@ -139,7 +139,7 @@ def run_show(args) -> int:
             floatfmt=".4f",
         )
     )
-    print(f"tool frame {spec.tool_frame} at home: position {[round(v, 4) for v in p]} m")
+    print(f"tool frame {spec.tool_frame} at home: position {[round(float(v), 4) for v in p]} m")
     print(f"{len(frames)} frames: {', '.join(frames)}")
     return 0
 

@@ -260,7 +260,7 @@ class Recognition(FileModel):
 
 class RobotRecord(FileModel):
     name: Name
-    hand: Name  # the grasp map: a shipped hand's name or the path of a grasp-map file
+    hand: Name  # the hand of the grasp map (its ``hand:`` name)
     tool_frame: Name
     joint_names: list[Name]  # the order of every waypoint's q
     laterality: Literal["right", "left"] = "right"
@@ -357,19 +357,20 @@ def load_record(path: str | Path) -> SkillRecord:
 
 
 def record_robot(record: SkillRecord, record_path: str | Path | None = None, warn=None):
-    """The robot a record was made for: its robot file (as recorded, else beside the record) or the
-    shipped robot it names. ``warn`` is told when the file changed since the record was made; a
-    robot whose joints are not the record's is refused."""
+    """The robot a record was made for: the shipped robot it names, or its robot file, looked for
+    as recorded, then relative to the record's folder, then by name in that folder. ``warn`` is
+    told when the file changed since the record was made; a robot whose joints are not the
+    record's is refused."""
     from robots.model import load_robot
 
     given = record.robot.file
     if given is None:
         robot = load_robot(record.robot.name)
     else:
-        path = Path(given)
-        if not path.is_file() and record_path is not None and (Path(record_path).parent / path.name).is_file():
-            path = Path(record_path).parent / path.name
-        if not path.is_file():
+        folder = Path(record_path).parent if record_path is not None else None
+        places = [Path(given)] + ([folder / given, folder / Path(given).name] if folder is not None else [])
+        path = next((p for p in places if p.is_file()), None)
+        if path is None:
             raise NotFoundError(f"robot file {given} of the record does not exist")
         robot = load_robot(path)
     if record.robot.digest is not None and robot.digest != record.robot.digest and warn is not None:

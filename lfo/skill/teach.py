@@ -133,7 +133,7 @@ class Teacher:
             image=image,
             recognition=recognition,
             robot=robot,
-            hand=hand_map.hand if hand_map.source.startswith("grasp_map/data/") else hand_map.source,
+            hand=hand_map.hand,
             plan=plan,
             obj=obj,
             scene=scene,

@@ -51,18 +51,8 @@ def lfo_solver(backend):
     from robots.ik import solve
 
     def run(robot, frame, target, budget, rng):
-        import pinocchio as pin
-
-        quat = pin.Quaternion(target.rotation).coeffs()
-        result = solve(
-            robot,
-            target.translation,
-            [quat[3], quat[0], quat[1], quat[2]],
-            frame=frame,
-            backend=backend,
-            time_budget=budget,
-            rng=rng,
-        )
+        # The protocol's wall-clock budget, with restarts uncapped (lfo's default caps them instead).
+        result = solve(robot, target, frame=frame, backend=backend, time_budget=budget, max_restarts=10**9, rng=rng)
         return result.q
 
     return run

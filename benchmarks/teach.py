@@ -50,11 +50,10 @@ def main() -> None:
             result = teacher.teach(image, instruction, args.robot, default_scene())
             start = time.perf_counter()
             save_record(result.record, Path(tmp) / "record.yaml")
-            result.timings.writing = time.perf_counter() - start
-            t = result.timings
+            seconds = {**result.timings.as_dict(), "writing": time.perf_counter() - start}
             for k in stages:
-                stages[k].append(getattr(t, k))
-            ratios.append((t.parse + t.fusion + t.planning + t.writing) / t.cnn)
+                stages[k].append(seconds[k])
+            ratios.append((seconds["parse"] + seconds["fusion"] + seconds["planning"] + seconds["writing"]) / seconds["cnn"])
         print(f"teach on {args.robot}: {len(demos)} demonstrations, medians (ms)")
         print(f"{'stage':10s} {'median ms':>10s} {'vs CNN':>8s}")
         cnn = statistics.median(stages["cnn"])

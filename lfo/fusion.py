@@ -15,13 +15,6 @@ import numpy as np
 from lfo_base.errors import InputError
 
 METHODS = ("cnn", "uniform", "varied", "cnn+uniform", "cnn+varied")
-METHOD_TITLES = {
-    "cnn": "CNN only",
-    "uniform": "Uni. Aff. only",
-    "varied": "Var. Aff. only",
-    "cnn+uniform": "CNN + Uni. Aff.",
-    "cnn+varied": "CNN + Var. Aff.",
-}
 FLAG_AFFORDANCE_ONLY = "cnn_outside_support"
 
 

@@ -22,7 +22,6 @@ from lfo.matching import DETERMINERS, Match, normalize_words
 from lfo_base.errors import InputError
 from lfo_base.yamlio import load_package_yaml
 
-TASKS_EXTRA = ("unknown",)
 _LEADING_FILLERS = [
     "please",
     "kindly",

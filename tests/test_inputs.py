@@ -126,6 +126,20 @@ def files(tmp_path_factory):
     robot = _shipped_yaml("robots", "panda.yaml")
     robot["arm_joints"].append("elbow_of_nothing")
     f["BADROBOT.yaml"] = _write_yaml(tmp / "badrobot.yaml", robot)
+    robot_changes = {  # one mistake each in a copy of the Panda's robot file
+        "ROBOT99.yaml": {"version": 99},
+        "MISSPELTROBOT.yaml": {"hand_joint": ["panda_finger_joint1"]},
+        "NOHANDROBOT.yaml": {"hand": "hands/gripper.yaml"},
+        "NOURDFROBOT.yaml": {"model": None, "urdf": "arm.urdf", "home": {"panda_joint1": 0.0}},
+        "LIMITSROBOT.yaml": {"limits": "whatever"},
+        "WIDEROBOT.yaml": {"limits": {"panda_joint1": [-9.0, 9.0]}},
+    }
+    for name, changes in robot_changes.items():
+        changed = {k: v for k, v in {**_shipped_yaml("robots", "panda.yaml"), **changes}.items() if v is not None}
+        f[name] = _write_yaml(tmp / name.lower(), changed)
+    hand = _shipped_yaml("grasp_map", "hands/panda_gripper.yaml")
+    hand["grasps"]["tripod"] = {**hand["grasps"]["tripod"], "efforts": {"panda_finger_joint1": -5.0}}
+    f["NEGEFFORTMAP.yaml"] = _write_yaml(tmp / "negeffortmap.yaml", hand)
     hand = _shipped_yaml("grasp_map", "hands/panda_gripper.yaml")
     hand["joints"] = "panda_finger_joint1"
     f["BADMAP.yaml"] = _write_yaml(tmp / "badmap.yaml", hand)

@@ -385,3 +385,9 @@ def test_turned_objects_get_the_same_grasp_in_their_frame_recorded_as_planned(te
                 assert min(gaps) < 1e-5, (key, grasp_type, turn, min(gaps))
                 checked += 1
     assert checked >= 60  # feasible (object, grasp type, turn) triples: 72 on the Panda, more on the UR5
+
+
+def test_check_map_is_reproducible_byte_for_byte():
+    runs = [run_lfo("check-map", "--robot", "panda", "--json") for _ in range(2)]
+    assert all(r.returncode == 0 for r in runs), runs[0].stderr
+    assert runs[0].stdout == runs[1].stdout and json.loads(runs[0].stdout)["feasible"] > 40

@@ -207,6 +207,16 @@ def _grasp_step(step, plan, robot, taxonomy, waypoints) -> GraspSkill:
     )
 
 
+def _rounded_probabilities(recognition: dict) -> dict:
+    """The recognition with its distributions to 1e-6, so that the last bits of a CNN forward
+    (which vary with the machine's threads and BLAS) do not change the record."""
+    out = dict(recognition)
+    for name in ("p_image", "affordance", "posterior"):
+        if out.get(name) is not None:
+            out[name] = {g: round(float(p), 6) for g, p in out[name].items()}
+    return out
+
+
 def build_record(
     *, instruction, parse, image, recognition, robot, hand, plan, obj, scene, taxonomy, timings=None
 ) -> SkillRecord:
@@ -230,7 +240,7 @@ def build_record(
             "image": {"path": str(image), "sha256": sha256_of(image)} if image else None,
             "object_pose_source": scene.source,
         },
-        "recognition": recognition,
+        "recognition": _rounded_probabilities(recognition),
         "robot": {
             "name": robot.name,
             "hand": str(hand),

@@ -82,9 +82,14 @@ def rotation_from_euler_xyz(degrees: Sequence[float]) -> np.ndarray:
 
 
 def rotation_z_to(direction: Sequence[float]) -> np.ndarray:
-    """(3, 3) the smallest rotation that turns the z axis onto ``direction`` (any nonzero length)."""
-    d = np.asarray(direction, dtype=float)
-    return pin.Quaternion.FromTwoVectors(np.array([0.0, 0.0, 1.0]), d / np.linalg.norm(d)).matrix()
+    """(3, 3) a rotation whose z axis is ``direction`` (any nonzero length); its x axis is
+    perpendicular to the world x axis (the y axis when ``direction`` is near x), so the same
+    direction always gives the same frame."""
+    z = np.asarray(direction, dtype=float)
+    z = z / np.linalg.norm(z)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(helper, z)
+    return frame_from_axes(x, np.cross(z, x / np.linalg.norm(x)))
 
 
 def frame_from_axes(x_axis: Sequence[float], y_axis: Sequence[float]) -> np.ndarray:

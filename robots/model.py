@@ -18,7 +18,7 @@ import os
 import re
 import tempfile
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -185,7 +185,11 @@ def _erd(name: str) -> str:
 
 
 def parse_spec(data: Any, source: str, folder: Path | None = None, text: str | None = None) -> RobotSpec:
-    """A robot file's data resolved into a :class:`RobotSpec`; ``folder`` anchors relative paths."""
+    """A robot file's data resolved into a :class:`RobotSpec`.
+
+    ``folder`` anchors relative paths (the robot file's folder); ``text``, the file as read,
+    goes into the digest (without it, the data's repr does).
+    """
     raw = parse_model(RobotFile, data, source, context={"folder": folder})
     srdf = posture = None
     if raw.model is not None:
@@ -238,18 +242,12 @@ def load_spec(name_or_path: str | os.PathLike) -> RobotSpec:
         path = Path(name).expanduser()
         text = read_user_text(path)
         spec = parse_spec(parse_yaml(text, name), name, path.resolve().parent, text)
-        return _with_file(spec, path)
+        return replace(spec, file=path)
     if name not in robot_names():
         raise NotFoundError(f"unknown robot {name!r} (known: {', '.join(robot_names())}; or give a robot file)")
     source = f"robots/data/{name}.yaml"
     text = resources.files("robots").joinpath("data", f"{name}.yaml").read_text(encoding="utf-8")
     return parse_spec(parse_yaml(text, source), source, None, text)
-
-
-def _with_file(spec: RobotSpec, path: Path) -> RobotSpec:
-    from dataclasses import replace
-
-    return replace(spec, file=path)
 
 
 @dataclass

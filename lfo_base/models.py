@@ -59,7 +59,7 @@ class FileModel(pydantic.BaseModel):
     say, that the parent fills in) and are refused there too.
     """
 
-    model_config = pydantic.ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)
+    model_config = pydantic.ConfigDict(extra="forbid", frozen=True)
 
     @model_validator(mode="before")
     @classmethod

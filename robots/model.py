@@ -25,7 +25,7 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 import pinocchio as pin
-from pydantic import Field, StrictStr, ValidationInfo, field_validator, model_validator
+from pydantic import AfterValidator, Field, StrictStr, ValidationInfo, field_validator, model_validator
 
 from lfo_base.errors import InputError, NotFoundError, ValidationError
 from lfo_base.mj import import_mujoco
@@ -56,20 +56,21 @@ class Mount(FileModel):
         return make_pose(self.rotation, self.position)
 
 
+def _existing_urdf(value: str, info: ValidationInfo) -> str:
+    relative_file(value, _folder(info), "URDF")
+    return value
+
+
+UrdfFile = Annotated[Name, AfterValidator(_existing_urdf)]  # a URDF file, relative to the robot file
+
+
 class Attachment(FileModel):
     """A hand (its own URDF) mounted on a frame of the arm."""
 
-    model: Name | None = None
-    urdf: Name | None = None
+    model: Name | None = None  # example-robot-data loader name
+    urdf: UrdfFile | None = None
     parent_frame: Name
     mount: Mount = Mount()
-
-    @field_validator("urdf")
-    @classmethod
-    def _urdf_exists(cls, value: str | None, info: ValidationInfo) -> str | None:
-        if value is not None:
-            relative_file(value, _folder(info), "URDF")
-        return value
 
     @model_validator(mode="after")
     def _one_source(self) -> Attachment:
@@ -85,7 +86,7 @@ class RobotFile(FileModel):
     name: Name
     description: StrictStr = ""
     model: Name | None = None  # example-robot-data loader name
-    urdf: Name | None = None  # or a URDF file, relative to this file
+    urdf: UrdfFile | None = None
     arm_joints: Annotated[list[Name], Field(min_length=1)]
     hand_joints: list[Name] = []
     tool_frame: Name
@@ -93,13 +94,6 @@ class RobotFile(FileModel):
     home: Literal["srdf"] | dict[Name, Number] = "srdf"
     limits: Literal["urdf"] | dict[Name, tuple[Number, Number]] = "urdf"
     attach: Attachment | None = None
-
-    @field_validator("urdf")
-    @classmethod
-    def _urdf_exists(cls, value: str | None, info: ValidationInfo) -> str | None:
-        if value is not None:
-            relative_file(value, _folder(info), "URDF")
-        return value
 
     @field_validator("hand")
     @classmethod

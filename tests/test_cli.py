@@ -208,3 +208,13 @@ def test_usage_errors_exit_2():
     assert r.returncode == 2
     r = run_lfo("parse", "")
     assert r.returncode == 2 and "instruction is empty" in r.stderr
+
+
+def test_listing_the_commands_imports_no_heavy_module():
+    """``lfo --help`` builds every sub-command's options without numpy, Pinocchio, pydantic or torch."""
+    import subprocess
+    import sys
+
+    code = "import sys, lfo.cli; lfo.cli.build_parser(); print(sorted(m for m in ('numpy', 'pinocchio', 'pydantic', 'torch') if m in sys.modules))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"

@@ -10,7 +10,7 @@ from lfo.cli.values import integer
 
 
 def register(commands) -> None:
-    from lfo.skill.export import FORMATS
+    from lfo.skill import EXPORT_FORMATS as FORMATS
 
     p = commands.add_parser(
         "teach",

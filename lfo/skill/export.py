@@ -16,11 +16,12 @@ from __future__ import annotations
 
 import json
 
+from lfo.skill import EXPORT_FORMATS
 from lfo.skill.record import Skill, SkillRecord
 from lfo_base.errors import InputError
 from lfo_base.yamlio import dump_yaml
 
-FORMATS = ("ites", "tasqsym", "moveit")
+FORMATS = EXPORT_FORMATS
 _ITES_TASK = {
     Skill.GRASP: "GRASP",
     Skill.PICK: "PTG11",

@@ -1,1 +1,1 @@
-"""Grasp type to robot-hand posture and approach, and the object catalog they use."""
+"""Grasp types (the taxonomy), grasp type to hand posture and approach, and the object catalog they use."""

@@ -27,7 +27,7 @@ human MyoHand used by the renderer and for robot hands::
         grasp: {joint: rad}                   # closed posture at the small span
         grasp_wide: {joint: rad}              # posture at the large span (default: grasp)
         pregrasp: {joint: rad}                # open posture before closing (default: rest)
-        efforts: {joint: N or N m}            # optional closing efforts
+        efforts: {joint: N or N m}            # optional closing efforts, each > 0
         variation: {joint: rad}               # optional per-joint std
         wrist: {joint: [lo, hi]}              # optional forearm/wrist ranges (human hand)
         approximated: "how, if the hand cannot show the type faithfully"

@@ -2,7 +2,7 @@
 
 Kinds: ``affordance`` (database), ``grasp-map`` (grasp type to hand posture), ``catalog``
 (object geometry and grips), ``scene`` (object pose), ``robot`` (robot YAML). Files that
-carry a ``format:`` line are recognised by it; a scene by its ``pose``.
+carry a ``format:`` line are recognised by it; a scene also by its ``pose``.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ _FORMATS = {
     "lfo-grasp-map": "grasp-map",
     "lfo-objects": "catalog",
     "lfo-robot": "robot",
+    "lfo-scene": "scene",
 }
 
 

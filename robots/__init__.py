@@ -1,4 +1,4 @@
-"""Robot models and inverse kinematics for the sample manipulators."""
+"""Robot models (robot files, Pinocchio and MuJoCo from the same URDFs) and inverse kinematics."""
 
 # Here rather than in robots.ik, so the command line lists them without importing numpy.
 IK_BACKENDS = ("pinocchio", "mink")

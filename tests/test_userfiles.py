@@ -61,3 +61,12 @@ def test_unknown_kind_and_unrecognised_files(tmp_path):
         check_file(tmp_path / "empty.yaml")
     with pytest.raises(InputError, match="unknown file kind 'mesh'"):
         save_file(tmp_path / "x.yaml", {"a": 1}, "mesh")
+
+
+def test_a_scene_with_its_format_line_is_recognised(tmp_path):
+    path = tmp_path / "scene.yaml"
+    path.write_text("format: lfo-scene\nversion: 1\npose: [0.5, 0, 0]\n")
+    assert check_file(path)[0] == "scene"
+    path.write_text("format: lfo-scene\nversion: 2\npose: [0.5, 0, 0]\n")
+    with pytest.raises(InputError, match="field 'version': is 2, expected 1"):
+        check_file(path)

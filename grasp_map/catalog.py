@@ -14,7 +14,7 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 import pinocchio as pin
-from pydantic import Field, StrictStr, model_validator
+from pydantic import Field, StrictBool, StrictStr, model_validator
 
 from lfo_base.errors import NotFoundError
 from lfo_base.models import FileModel, Name, Number, UnitVec3, Vec3, field_error, parse_model
@@ -26,6 +26,7 @@ FEATURES = ("handle", "stem", "neck", "blade", "rim")
 PART_KINDS = ("sphere", "box", "ellipsoid", "cylinder", "capsule")
 GRIP_KINDS = ("body", "top", "handle", "stem", "neck", "rim", "edge")
 Length = Annotated[Number, Field(gt=0, le=5)]  # m
+GENERIC_SIZE = 0.06  # m, the box that stands in for an object the catalog does not know
 Lengths3 = tuple[Length, Length, Length]
 
 
@@ -47,6 +48,7 @@ class Part(FileModel):
     euler: Vec3 = (0.0, 0.0, 0.0)
     fromto: tuple[Number, Number, Number, Number, Number, Number] | None = None
     alpha: Annotated[Number, Field(gt=0, le=1)] = 1.0
+    collide: StrictBool = True  # false: drawn only (a fruit's stem), not a contact surface
 
     @model_validator(mode="after")
     def _one_primitive(self) -> Part:
@@ -152,6 +154,7 @@ class ObjectSpec(FileModel):
 
     shape: Literal["box", "cylinder", "sphere", "ellipsoid", "capsule", "disk", "bowl", "thin_box"]
     size: Lengths3
+    mass_kg: Annotated[Number, Field(gt=0, le=50)] | None = None
     ycb_id: StrictStr | None = None
     upright_axis: UnitVec3 = (0.0, 0.0, 1.0)
     features: list[Literal["handle", "stem", "neck", "blade", "rim"]] = []
@@ -209,6 +212,19 @@ class ObjectCatalog(FileModel):
 
     def keys(self) -> list[str]:
         return list(self.objects)
+
+
+def generic_object(key: str, scale=(1.0, 1.0, 1.0)) -> ObjectSpec:
+    """A 6 cm box with every grip kind, for objects the catalog does not know."""
+    h = GENERIC_SIZE / 2
+    side = {"center": (0.0, 0.0, h), "axis": (0.0, 0.0, 1.0), "approach": (1.0, 0.0, 0.0), "span": GENERIC_SIZE}
+    top = {"center": (0.0, 0.0, 2 * h - 0.01), "axis": (0.0, 1.0, 0.0), "approach": (0.0, 0.0, -1.0)}
+    grips = {kind: side for kind in ("body", "handle", "neck", "stem")}
+    grips.update({kind: {**top, "span": GENERIC_SIZE, "depth": 0.02} for kind in ("top", "edge", "rim")})
+    spec = ObjectSpec.model_validate(
+        {"shape": "box", "size": [GENERIC_SIZE] * 3, "parts": [{"role": "body", "box": [h, h, h], "pos": [0, 0, h]}], "grips": grips}
+    )
+    return spec.model_copy(update={"key": key}).scaled(scale)
 
 
 def parse_catalog(data: Any, source: str) -> ObjectCatalog:

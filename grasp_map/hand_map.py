@@ -10,6 +10,7 @@ human MyoHand used by the renderer and for robot hands::
     tips: {thumb: SITE, index: SITE, ...}     # fingertip frames, for closures
     frame: {link, palm, normal, fingers, across, pads, max_aperture}   # robot hands: the grasp
                                               # frame in link coordinates (see HandFrameSpec)
+    contact_links: [links]                    # robot hands: the links that may touch the object
     rest: {joint: rad}                        # posture of joints a grasp does not name
     variation: 0.03                           # default std (rad) of sampled postures
     grasps:
@@ -133,6 +134,7 @@ class HandMap(FileModel):
     joints: Annotated[list[Name], Field(min_length=1)]
     tips: dict[Finger, Name] = {}
     frame: HandFrameSpec | None = None
+    contact_links: list[Name] = []  # robot hands: the links that may touch a grasped object (default: those the joints move)
     rest: Posture = {}
     variation: Annotated[Number, Field(ge=0, lt=0.5)] = 0.0
     grasps: Annotated[dict[Name, GraspPosture], Field(min_length=1)]
@@ -230,4 +232,7 @@ def hand_map_for(robot) -> HandMap:
             "frame.link",
             f"is {hand_map.frame.link!r}, but the tool frame of robot {robot.name!r} is {robot.spec.tool_frame!r}",
         )
+    strange = [link for link in hand_map.contact_links if not robot.model.existFrame(link)]
+    if strange:
+        raise ValidationError(hand_map.source, None, "contact_links", f"{strange[0]!r} is not a link of robot {robot.name!r}")
     return hand_map

@@ -5,8 +5,9 @@ the grasp type's preference list (``grip_preferences.yaml``) orders them: side a
 across the long axis for wraps (``body``/``handle``/``neck``/``stem`` grips), top-down for
 pinches and sphere grasps on small objects (``top``/``edge``/thin handles), rim approaches
 for extension-type grasps on plates and bowls (``rim``). Round objects may be held from
-any side, so their grips are turned about the upright axis; every grip can also be held
-with the hand turned half a turn about the approach.
+any side, so their grips are turned about the upright axis (handles excepted: a handle is
+only where it is); every grip can also be held with the hand turned half a turn about the
+approach.
 
 A hand map's grasp frame (:class:`grasp_map.hand_map.HandFrameSpec`) puts the grip at the
 palm (palm grasps) or between the pads, with the grip axis across the hand and the
@@ -30,6 +31,7 @@ from grasp_map.hand_map import GraspPosture, HandFrameSpec
 from lfo_base.poses import yaw
 
 STANDOFF = 0.15  # m, as the LfO tools use
+CLEARANCE = 0.005  # m: the open hand must be this much wider than the object to slide over it
 ROUND_SHAPES = ("cylinder", "sphere", "ellipsoid", "bowl", "disk")
 
 
@@ -51,6 +53,14 @@ class GraspCandidate:
     @property
     def label(self) -> str:
         return f"{self.grip} yaw {self.yaw_deg:.0f} deg" + (" flipped" if self.flipped else "")
+
+
+def _turns(obj: ObjectSpec, grip: str):
+    """The turns (deg) about the object's upright axis under which a grip is still on the object:
+    every 45 degrees round a round body, a half turn on a box; a handle stays where it is."""
+    if grip == "handle":
+        return (0,)
+    return range(0, 360, 45) if obj.shape in ROUND_SHAPES else (0, 180)
 
 
 def hand_pose_for(grip: Grip, obj_pose: pin.SE3, frame: HandFrameSpec, grasp: GraspPosture) -> tuple[pin.SE3, np.ndarray]:
@@ -77,12 +87,11 @@ def grasp_candidates(
     toward = obj_pose.translation[:2] - np.asarray(base_position, dtype=float)[:2]
     toward = toward / (np.linalg.norm(toward) or 1.0)
     prefs = [k for k in grip_preferences().get(grasp.grasp_type, ()) if k in obj.grips]
-    yaws = range(0, 360, 45) if obj.shape in ROUND_SHAPES else (0, 180)
     axes = frame.axes()
     out = []
     for order, kind in enumerate(prefs):
         base_grip = obj.grips[kind]
-        for yaw_deg in yaws:
+        for yaw_deg in _turns(obj, kind):
             turn = yaw(math.radians(yaw_deg))
             for flipped in (False, True):
                 axis = turn @ np.asarray(base_grip.axis) * (-1 if flipped else 1)
@@ -106,8 +115,11 @@ def grasp_candidates(
                 reason = None
                 if approach[2] > 0.5:  # the hand would come up through the table
                     reason = "approach from below the object's support"
-                elif grip.span > frame.max_aperture:
-                    reason = f"object span {grip.span:.3f} m exceeds the hand's aperture {frame.max_aperture:.3f} m"
+                elif grip.span > frame.max_aperture - CLEARANCE:
+                    reason = (
+                        f"object span {grip.span:.3f} m does not fit the hand's aperture {frame.max_aperture:.3f} m "
+                        f"with {CLEARANCE * 1e3:.0f} mm to spare"
+                    )
                 pregrasp = pin.SE3(pose.rotation, pose.translation - standoff * approach)
                 lowest = min(pose.translation[2], pregrasp.translation[2])
                 if reason is None and table_height is not None and lowest < table_height:

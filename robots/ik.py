@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -37,6 +38,7 @@ REASON_LIMITS = "joint_limits"
 REASON_ITERATIONS = "iteration_cap"
 REASON_TIME = "time_budget"
 REASON_RESTARTS = "restarts_exhausted"
+REASON_REJECTED = "rejected"  # every converged configuration was refused by the caller's check
 
 
 @dataclass(frozen=True)
@@ -97,6 +99,7 @@ def solve(
     max_restarts: int = IK_RESTARTS,
     time_budget: float | None = None,
     rng: np.random.Generator | int | None = 0,
+    accept: Callable[[np.ndarray], bool] | None = None,
 ) -> IKResult:
     """Solve for ``frame`` (default: the robot's tool frame) at ``target`` (a pose in the base frame).
 
@@ -105,6 +108,8 @@ def solve(
     caps, ``max_restarts`` restarts from the seed table and then from ``rng``, a seed), so
     the same inputs give the same result on every machine. ``time_budget`` (s), only where
     given, also stops the solve on the wall clock (then results depend on the machine's speed).
+    A converged configuration is taken only if ``accept(q)`` says so (a collision check, say);
+    else the restarts go on, and without an accepted one the reason is ``rejected``.
     """
     check_target(target)
     if time_budget is not None and not (time_budget > 0 and math.isfinite(time_budget)):
@@ -123,7 +128,7 @@ def solve(
         seed = np.minimum(np.maximum(seed, robot.lower), robot.upper)
     if hand:
         seed = robot.with_hand(seed, hand)
-    return _solver(robot, fid, backend).solve(target, seed, tolerance, max_restarts, time_budget, rng)
+    return _solver(robot, fid, backend).solve(target, seed, tolerance, max_restarts, time_budget, rng, accept)
 
 
 _solvers: dict[tuple, object] = {}
@@ -216,19 +221,18 @@ class PinocchioIK:
                     return q, err, it + 1, False
         return q, err, iterations, cost <= tol2
 
-    def solve(self, target, seed, tolerance, max_restarts, time_budget, rng) -> IKResult:
+    def solve(self, target, seed, tolerance, max_restarts, time_budget, rng, accept=None) -> IKResult:
         table = _seed_table(self.robot, self.frame_id)  # built once per robot and frame, before the clock
         start = time.perf_counter()
         deadline = None if time_budget is None else start + time_budget
         seeds = None
-        q, best_q, best_err = seed, seed, None
-        total, restarts = 0, 0
+        best = _Best(accept)
+        q, total, restarts = seed, 0, 0
         iterations = self.first_iterations
         while True:
             q, err, its, ok = self._attempt(q, target, tolerance, iterations, deadline)
             total += its
-            if best_err is None or err @ err < best_err @ best_err:
-                best_q, best_err = q, err
+            ok = best.offer(q, err, ok)
             if ok or restarts >= max_restarts or (deadline is not None and time.perf_counter() > deadline):
                 break
             restarts += 1
@@ -242,7 +246,7 @@ class PinocchioIK:
             q[self.arm_q] = near
             iterations = self.restart_iterations
         frame = self.robot.model.frames[self.frame_id].name
-        return _result(self.robot, best_q, best_err, total, restarts, start, "pinocchio", tolerance, frame, deadline)
+        return best.result(self.robot, total, restarts, start, "pinocchio", tolerance, frame, deadline)
 
 
 class _SeedTable:
@@ -294,6 +298,34 @@ def _as_slice(index: np.ndarray):
     if index.size and np.array_equal(index, np.arange(index[0], index[0] + index.size)):
         return slice(int(index[0]), int(index[0]) + index.size)
     return index
+
+
+class _Best:
+    """The best attempt of a solve so far; a converged one the caller's ``accept`` refuses is kept
+    aside (the answer, marked rejected, when no accepted one comes)."""
+
+    def __init__(self, accept):
+        self.accept, self.q, self.err, self.refused = accept, None, None, None
+
+    def offer(self, q: np.ndarray, err: np.ndarray, converged: bool) -> bool:
+        """Record an attempt; True when it is converged and accepted (the solve is done)."""
+        if converged and self.accept is not None and not self.accept(q):
+            self.refused = (q, err)
+            return False
+        if self.err is None or err @ err < self.err @ self.err or converged:
+            self.q, self.err = q, err
+        return converged
+
+    def result(self, robot, iterations, restarts, start, backend, tolerance, frame, deadline) -> IKResult:
+        done = self.err is not None and self.err @ self.err <= tolerance * tolerance and robot.in_limits(self.q)
+        if self.refused is not None and not done:
+            q, err = self.refused
+            return replace(
+                _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame, deadline),
+                converged=False,
+                reason=REASON_REJECTED,
+            )
+        return _result(robot, self.q, self.err, iterations, restarts, start, backend, tolerance, frame, deadline)
 
 
 def _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame, deadline) -> IKResult:
@@ -368,14 +400,15 @@ class MinkIK:
         q[self.q_of] = qpos[self.qpos_of]
         return q
 
-    def solve(self, goal, seed, tolerance, max_restarts, time_budget, rng) -> IKResult:
+    def solve(self, goal, seed, tolerance, max_restarts, time_budget, rng, accept=None) -> IKResult:
         import mink
 
         start = time.perf_counter()
         deadline = None if time_budget is None else start + time_budget
         self.task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(goal.rotation), goal.translation))
         lo, hi = self.robot.lower[self.arm_q], self.robot.upper[self.arm_q]
-        q, best_q, best_err, total, restarts = seed.copy(), seed.copy(), None, 0, 0
+        best = _Best(accept)
+        q, total, restarts = seed.copy(), 0, 0
         iterations = self.first_iterations
         while True:
             self.configuration.update(self._to_mj(q))
@@ -401,14 +434,13 @@ class MinkIK:
             q = self._to_pin(self.configuration.q, seed)
             q[self.arm_q] = np.clip(q[self.arm_q], lo, hi)
             err = self._check._error(q, goal)
-            if best_err is None or err @ err < best_err @ best_err:
-                best_q, best_err = q, err
+            ok = best.offer(q, err, bool(err @ err <= tolerance * tolerance))
             timed_out = deadline is not None and time.perf_counter() > deadline
-            if err @ err <= tolerance * tolerance or timed_out or restarts >= max_restarts:
+            if ok or timed_out or restarts >= max_restarts:
                 break
             restarts += 1
             rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
             q = seed.copy()
             q[self.arm_q] = rng.uniform(lo, hi)
             iterations = self.restart_iterations
-        return _result(self.robot, best_q, best_err, total, restarts, start, "mink", tolerance, self.frame, deadline)
+        return best.result(self.robot, total, restarts, start, "mink", tolerance, self.frame, deadline)

@@ -94,6 +94,8 @@ class RobotFile(FileModel):
     home: Literal["srdf"] | dict[Name, Number] = "srdf"
     limits: Literal["urdf"] | dict[Name, tuple[Number, Number]] = "urdf"
     attach: Attachment | None = None
+    # link pairs never checked for self-collision, beyond the arm's SRDF (an attached hand's own, say)
+    disabled_collisions: list[tuple[Name, Name]] = []
 
     @field_validator("hand")
     @classmethod
@@ -152,6 +154,7 @@ class RobotSpec:
     home: str | dict[str, float]
     limits: dict[str, tuple[float, float]]
     attach: HandMount | None
+    disabled_collisions: tuple[tuple[str, str], ...]  # link pairs left out of self-collision checks
     source: str  # how errors name the file
     file: Path | None  # the user's robot file as given (records keep it so); None for a shipped robot
     digest: str  # SHA-256 of the robot file and every URDF it builds from
@@ -218,10 +221,19 @@ def parse_spec(data: Any, source: str, folder: Path | None = None, text: str | N
         home=raw.home,
         limits={} if raw.limits == "urdf" else {j: (float(lo), float(hi)) for j, (lo, hi) in raw.limits.items()},
         attach=attach,
+        disabled_collisions=_srdf_disabled_pairs(srdf) + tuple(tuple(p) for p in raw.disabled_collisions),
         source=source,
         file=None,
         digest=digest.hexdigest(),
     )
+
+
+def _srdf_disabled_pairs(srdf: Path | None) -> tuple[tuple[str, str], ...]:
+    """The ``disable_collisions`` link pairs of an SRDF (none without one)."""
+    if srdf is None:
+        return ()
+    pairs = ET.parse(srdf).getroot().iter("disable_collisions")
+    return tuple((e.get("link1", ""), e.get("link2", "")) for e in pairs)
 
 
 def robot_names() -> list[str]:
@@ -415,14 +427,15 @@ def _narrow_limits(spec: RobotSpec, model, lower: np.ndarray, upper: np.ndarray)
 
 
 # -- MuJoCo --------------------------------------------------------------------------------
-def _kinematic_urdf(urdf: Path, geometry: bool = False) -> str:
-    """The URDF with visuals and inertials removed (and collisions too, unless ``geometry``)
-    and MuJoCo compiler options that keep every link (also fixed ones such as tool frames)
-    as a body. With ``geometry`` the collision meshes' ``package://`` paths are resolved, so
-    MuJoCo can draw the robot (the visual meshes are COLLADA, which MuJoCo cannot read)."""
+def _kinematic_urdf(urdf: Path, geometry: bool = False, inertia: bool = False) -> str:
+    """The URDF with visuals removed, inertials too unless ``inertia`` (for physics), collisions
+    too unless ``geometry``, and MuJoCo compiler options that keep every link (also fixed ones
+    such as tool frames) as a body. With ``geometry`` the collision meshes' paths are resolved,
+    so MuJoCo can collide and draw the robot (the visual meshes are COLLADA, which MuJoCo
+    cannot read); MuJoCo collides meshes as their convex hulls."""
     tree = ET.parse(urdf)
     root = tree.getroot()
-    removed = ("visual", "inertial") if geometry else ("visual", "collision", "inertial")
+    removed = ("visual",) + (() if inertia else ("inertial",)) + (() if geometry else ("collision",))
     for link in root.findall("link"):
         for tag in removed:
             for element in link.findall(tag):
@@ -457,10 +470,10 @@ def _mesh_path(name: str, folder: Path) -> Path:
     return Path(name) if Path(name).is_absolute() else folder / name
 
 
-def _spec_from_urdf(urdf: Path, geometry: bool = False):
+def _spec_from_urdf(urdf: Path, geometry: bool = False, inertia: bool = False):
     mujoco = import_mujoco()
 
-    text = _kinematic_urdf(urdf, geometry)
+    text = _kinematic_urdf(urdf, geometry, inertia)
     # MjSpec.from_string needs a file-free URDF: no mesh references remain after the stripping.
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / urdf.name
@@ -468,12 +481,13 @@ def _spec_from_urdf(urdf: Path, geometry: bool = False):
         return mujoco.MjSpec.from_file(str(path))
 
 
-def robot_spec(spec: RobotSpec, geometry: bool = False):
-    """(MjSpec, hand prefix) of the robot, hand attached; ``geometry`` keeps collision shapes to draw."""
-    arm = _spec_from_urdf(spec.urdf, geometry)
+def robot_spec(spec: RobotSpec, geometry: bool = False, inertia: bool = False):
+    """(MjSpec, hand prefix) of the robot, hand attached; ``geometry`` keeps the collision shapes
+    (to collide and draw), ``inertia`` the URDF's masses (for physics)."""
+    arm = _spec_from_urdf(spec.urdf, geometry, inertia)
     prefix = ""
     if spec.attach is not None:
-        hand = _spec_from_urdf(spec.attach.urdf, geometry)
+        hand = _spec_from_urdf(spec.attach.urdf, geometry, inertia)
         parent = arm.body(spec.attach.parent_frame)
         if parent is None:
             raise ValidationError(spec.source, None, "attach.parent_frame", "no such body in the MuJoCo model")

@@ -213,7 +213,10 @@ def record(tmp_path_factory):
     folder = tmp_path_factory.mktemp("record")
     image = folder / "hand.png"
     Image.fromarray(np.zeros((64, 64, 3), dtype=np.uint8)).save(image)
-    result = Teacher(DB).teach(str(image), "Pick up the mug", "panda", default_scene(), grasp_type="large_diameter")
+    result = Teacher(DB).teach(
+        str(image), "Pick up the apple", "panda", default_scene(), grasp_type="power_sphere", physics=False
+    )
+    assert result.feasible
     return result.record.to_data()
 
 

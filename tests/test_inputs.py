@@ -162,7 +162,7 @@ def files(tmp_path_factory):
     f["SYNTHED"] = synthed
 
     teaching = Teacher(AffordanceDB.shipped()).teach(
-        str(image), "Pick up the mug", "panda", default_scene(), grasp_type="large_diameter"
+        str(image), "Pick up the apple", "panda", default_scene(), grasp_type="power_sphere", physics=False
     )
     record = teaching.record
     f["RECORD.yaml"] = save_record(record, tmp / "record.yaml")

@@ -56,7 +56,8 @@ def test_own_robot_through_every_command_with_json(workdir):
     r = run_lfo("check-map", "--robot", ROBOT, "--objects", "apple,mug,banana", "--json")
     check = json.loads(r.stdout)
     assert check["robot"] == "ur10_gripper" and check["hand"] == "parallel_gripper"
-    assert check["feasible"] >= 5 and all(p["aperture_margin_m"] is not None for p in check["pairs"])
+    assert check["feasible"] >= 5
+    assert all(p["aperture_margin_m"] > 0 and p["lifted_m"] >= 0.08 for p in check["pairs"] if p["feasible"])
     r = run_lfo("robots", "show", ROBOT, "--json")
     shown = json.loads(r.stdout)
     assert shown["nq"] == 8 and shown["attach"]["model"] == "gripper.urdf"

@@ -58,6 +58,6 @@ def test_infeasible_candidates_say_why():
     under = _candidates("apple", "power_sphere", rotation=upside_down)
     assert any(c.rejected == "approach from below the object's support" for c in under)
     big = _candidates("gelatin_box", "power_disk", hand="panda_gripper")
-    assert all(c.rejected and "exceeds the hand's aperture" in c.rejected for c in big)
+    assert all(c.rejected and "does not fit the hand's aperture" in c.rejected for c in big)
     ranks = [c.rank for c in _candidates("mug", "large_diameter")]
     assert ranks == list(range(len(ranks)))

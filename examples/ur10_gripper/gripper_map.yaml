@@ -9,6 +9,8 @@ tips: {thumb: finger_left, index: finger_right}
 # out of the gripper, so the approach ("normal" and "fingers") is +z; x is across the jaws.
 frame: {link: gripper_tcp, palm: [0, 0, 0], normal: [0, 0, 1], fingers: [0, 0, 1], across: [1, 0, 0],
         pads: [0, 0, 0], max_aperture: 0.08}
+# The links that may touch the object once it is grasped (everything else must keep clear).
+contact_links: [gripper_base, finger_left, finger_right]
 rest: {finger_left_joint: 0.04, finger_right_joint: 0.04}
 grasps:
   prismatic_2_finger: &jaws

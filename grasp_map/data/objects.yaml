@@ -7,13 +7,15 @@
 #   ycb_id        Yale-CMU-Berkeley object set id (null when the object is not in YCB)
 #   shape         summary primitive: box | cylinder | sphere | ellipsoid | capsule | disk | bowl | thin_box
 #   size          [x, y, z] outer dimensions of the main body (handles excluded)
+#   mass_kg       the object's mass (YCB object set, Calli et al. 2015; physics spreads it over the parts)
 #   upright_axis  unit vector pointing up when the object rests (default [0, 0, 1])
 #   features      optional named parts: handle | stem | neck | blade | rim
 #   parts         the stand-in as MuJoCo primitives, each with a role (colours are per role):
 #                   {role, sphere: r, pos}            {role, box: [hx, hy, hz], pos, euler}
 #                   {role, ellipsoid: [hx, hy, hz], pos, euler}
 #                   {role, cylinder: r, fromto: [x1, y1, z1, x2, y2, z2]}   {role, capsule: r, fromto}
-#                 (half sizes; euler in degrees, x-y-z order; alpha < 1 for glass)
+#                 (half sizes; euler in degrees, x-y-z order; alpha < 1 for glass;
+#                 collide: false for details too small or soft to matter in contact, such as fruit stems)
 #   grips         named places to grasp, each:
 #                   center    the object point held at the hand's grasp point
 #                   axis      the grip's line (the axis the fingers wrap, the edge they pinch);
@@ -34,6 +36,7 @@ objects:
     ycb_id: 001_chips_can
     shape: cylinder
     size: [0.075, 0.075, 0.250]
+    mass_kg: 0.205
     parts:
       - {role: body, cylinder: 0.0375, fromto: [0, 0, 0, 0, 0, 0.243]}
       - {role: lid, cylinder: 0.0380, fromto: [0, 0, 0.243, 0, 0, 0.250]}
@@ -44,6 +47,7 @@ objects:
     ycb_id: 003_cracker_box
     shape: box
     size: [0.060, 0.158, 0.210]
+    mass_kg: 0.411
     parts:
       - {role: body, box: [0.030, 0.079, 0.105], pos: [0, 0, 0.105]}
     grips:
@@ -53,6 +57,7 @@ objects:
     ycb_id: 009_gelatin_box
     shape: box
     size: [0.028, 0.085, 0.073]
+    mass_kg: 0.097
     parts:
       - {role: body, box: [0.014, 0.0425, 0.0365], pos: [0, 0, 0.0365]}
     grips:
@@ -62,6 +67,7 @@ objects:
     ycb_id: 010_potted_meat_can
     shape: box
     size: [0.050, 0.097, 0.082]
+    mass_kg: 0.37
     parts:
       - {role: body, box: [0.025, 0.0485, 0.036], pos: [0, 0, 0.036]}
       - {role: lid, box: [0.026, 0.0490, 0.005], pos: [0, 0, 0.077]}
@@ -72,6 +78,7 @@ objects:
     ycb_id: 011_banana
     shape: capsule
     size: [0.190, 0.036, 0.036]
+    mass_kg: 0.066
     parts:
       - {role: body, capsule: 0.018, fromto: [-0.080, 0.025, 0.022, -0.030, 0.004, 0.018]}
       - {role: body, capsule: 0.018, fromto: [-0.030, 0.004, 0.018, 0.030, 0.004, 0.018]}
@@ -83,15 +90,17 @@ objects:
     ycb_id: 013_apple
     shape: sphere
     size: [0.075, 0.075, 0.075]
+    mass_kg: 0.068
     parts:
       - {role: body, sphere: 0.0375, pos: [0, 0, 0.0375]}
-      - {role: stem, capsule: 0.0025, fromto: [0, 0, 0.072, 0.003, 0, 0.084]}
+      - {role: stem, capsule: 0.0025, fromto: [0, 0, 0.072, 0.003, 0, 0.084], collide: false}
     grips:
       body: {center: [0, 0, 0.0375], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.075}
   peach:
     ycb_id: 015_peach
     shape: sphere
     size: [0.059, 0.059, 0.059]
+    mass_kg: 0.033
     parts:
       - {role: body, sphere: 0.0295, pos: [0, 0, 0.0295]}
     grips:
@@ -100,16 +109,18 @@ objects:
     ycb_id: 016_pear
     shape: ellipsoid
     size: [0.066, 0.066, 0.100]
+    mass_kg: 0.049
     parts:
       - {role: body, sphere: 0.033, pos: [0, 0, 0.033]}
       - {role: body, ellipsoid: [0.022, 0.022, 0.028], pos: [0, 0, 0.068]}
-      - {role: stem, capsule: 0.0025, fromto: [0, 0, 0.094, 0.002, 0, 0.106]}
+      - {role: stem, capsule: 0.0025, fromto: [0, 0, 0.094, 0.002, 0, 0.106], collide: false}
     grips:
       body: {center: [0, 0, 0.040], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.066}
   pitcher:
     ycb_id: 019_pitcher_base
     shape: cylinder
     size: [0.108, 0.108, 0.235]
+    mass_kg: 0.178
     features: [handle, rim]
     parts:
       - {role: body, cylinder: 0.054, fromto: [0, 0, 0, 0, 0, 0.235]}
@@ -125,6 +136,7 @@ objects:
     ycb_id: 021_bleach_cleanser
     shape: box
     size: [0.065, 0.098, 0.250]
+    mass_kg: 1.131
     features: [neck]
     parts:
       - {role: body, box: [0.0325, 0.049, 0.095], pos: [0, 0, 0.095]}
@@ -137,6 +149,7 @@ objects:
     ycb_id: 022_windex_bottle
     shape: box
     size: [0.080, 0.105, 0.270]
+    mass_kg: 1.022
     features: [neck]
     parts:
       - {role: body, box: [0.040, 0.0525, 0.090], pos: [0, 0, 0.090]}
@@ -151,6 +164,7 @@ objects:
     ycb_id: null
     shape: bowl
     size: [0.089, 0.089, 0.137]
+    mass_kg: 0.15  # an assumption: not in YCB
     features: [stem, rim]
     parts:
       - {role: foot, cylinder: 0.033, fromto: [0, 0, 0, 0, 0, 0.004]}
@@ -165,6 +179,7 @@ objects:
     ycb_id: 024_bowl
     shape: bowl
     size: [0.159, 0.159, 0.053]
+    mass_kg: 0.147
     features: [rim]
     parts:
       - {role: body, cylinder: 0.050, fromto: [0, 0, 0, 0, 0, 0.012]}
@@ -176,6 +191,7 @@ objects:
     ycb_id: 025_mug
     shape: cylinder
     size: [0.080, 0.080, 0.082]
+    mass_kg: 0.118
     features: [handle, rim]
     parts:
       - {role: body, cylinder: 0.040, fromto: [0, 0, 0, 0, 0, 0.082]}
@@ -192,6 +208,7 @@ objects:
     ycb_id: 026_sponge
     shape: box
     size: [0.114, 0.072, 0.014]
+    mass_kg: 0.0062
     parts:
       - {role: body, box: [0.057, 0.036, 0.0055], pos: [0, 0, 0.0055]}
       - {role: scrub, box: [0.057, 0.036, 0.0015], pos: [0, 0, 0.0125]}
@@ -202,6 +219,7 @@ objects:
     ycb_id: 027_skillet
     shape: disk
     size: [0.270, 0.270, 0.025]
+    mass_kg: 0.95
     features: [handle, rim]
     parts:
       - {role: body, cylinder: 0.135, fromto: [0, 0, 0, 0, 0, 0.025]}
@@ -213,6 +231,7 @@ objects:
     ycb_id: 029_plate
     shape: disk
     size: [0.258, 0.258, 0.024]
+    mass_kg: 0.279
     features: [rim]
     parts:
       - {role: body, cylinder: 0.129, fromto: [0, 0, 0, 0, 0, 0.024]}
@@ -223,6 +242,7 @@ objects:
     ycb_id: 030_fork
     shape: thin_box
     size: [0.198, 0.020, 0.014]
+    mass_kg: 0.034
     parts:
       - {role: handle, box: [0.060, 0.0065, 0.0025], pos: [-0.039, 0, 0.004]}
       - {role: head, box: [0.020, 0.0100, 0.0015], pos: [0.040, 0, 0.006]}
@@ -236,6 +256,7 @@ objects:
     ycb_id: 031_spoon
     shape: thin_box
     size: [0.195, 0.020, 0.014]
+    mass_kg: 0.03
     parts:
       - {role: handle, box: [0.065, 0.006, 0.0025], pos: [-0.032, 0, 0.005]}
       - {role: head, ellipsoid: [0.032, 0.019, 0.006], pos: [0.065, 0, 0.006]}
@@ -245,6 +266,7 @@ objects:
     ycb_id: 032_knife
     shape: thin_box
     size: [0.215, 0.020, 0.014]
+    mass_kg: 0.031
     features: [blade]
     parts:
       - {role: handle, box: [0.048, 0.008, 0.006], pos: [-0.059, 0, 0.006]}
@@ -255,6 +277,7 @@ objects:
     ycb_id: 033_spatula
     shape: thin_box
     size: [0.350, 0.083, 0.035]
+    mass_kg: 0.0515
     features: [blade]
     parts:
       - {role: handle, capsule: 0.012, fromto: [-0.175, 0, 0.030, -0.020, 0, 0.022]}

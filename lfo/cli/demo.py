@@ -64,7 +64,7 @@ def run_demo(args) -> int:
             for fmt in FORMATS:
                 suffix = "yaml" if fmt == "moveit" else "json"
                 files.append(write_atomic(out / f"{robot}.{fmt}.{suffix}", export(result.record, fmt)))
-            files.append(render_record(result.record, out / f"{robot}.png"))
+        files.append(render_record(result.record, out / f"{robot}.png"))  # an infeasible plan shows where it failed
         rows.append(
             (
                 robot,

@@ -49,6 +49,9 @@ def register(commands) -> None:
     p.add_argument(
         "--budget", type=positive, help="also stop after this many seconds (wall clock: results then depend on speed)"
     )
+    p.add_argument(
+        "--no-collision", action="store_true", help="take self-colliding solutions too (default: refused)"
+    )
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run_ik)
 
@@ -148,6 +151,7 @@ def run_ik(args) -> int:
     import numpy as np
 
     from lfo_base.poses import parse_pose
+    from robots.collision import CollisionWorld
     from robots.ik import solve
     from robots.model import load_robot
 
@@ -165,23 +169,29 @@ def run_ik(args) -> int:
     def warn(message):
         print(f"lfo: warning: {message}", file=sys.stderr)
 
+    target = parse_pose(values, "--target", warn=warn)
+    world = None if args.no_collision else CollisionWorld(robot)
     result = solve(
         robot,
-        parse_pose(values, "--target", warn=warn),
+        target,
         frame=args.frame,
         seed_q=seed,
         hand=hand,
         backend=args.backend,
         max_restarts=args.restarts,
         time_budget=args.budget,
+        accept=None if world is None else (lambda q: world.check(q).distance >= 0),
     )
+    clearance = None if world is None else world.check(result.q)
     if args.json:
         emit_json(
             {
                 "robot": robot.name,
                 "target": {"position_m": values[:3], "quaternion_wxyz": values[3:]},
                 **result.to_dict(),
-                "joint_names": [robot.model.names[j] for j in range(1, robot.model.njoints)],
+                "joint_names": robot.joint_names,
+                "self_clearance_m": None if clearance is None else round(clearance.distance, 6),
+                "self_collisions": [] if clearance is None else [str(c) for c in clearance.below(0.0)],
             }
         )
     else:
@@ -191,6 +201,9 @@ def run_ik(args) -> int:
             f"{result.iterations} iterations, {result.restarts} restarts; error {result.position_error:.2e} m, "
             f"{result.rotation_error:.2e} rad"
         )
+        if clearance is not None:
+            hits = clearance.describe()
+            print(f"self-collision: {'none' if not hits else hits}; clearance {clearance.distance * 1e3:.1f} mm (2 cm margin)")
         names = [robot.model.names[j] for j in range(1, robot.model.njoints)]
         print(
             table(

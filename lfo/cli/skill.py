@@ -8,6 +8,8 @@ import sys
 from lfo.cli.output import emit_json, table
 from lfo.cli.values import integer
 
+EXIT_SIMULATION_FAILED = 6
+
 
 def register(commands) -> None:
     from lfo.skill import EXPORT_FORMATS as FORMATS
@@ -43,6 +45,11 @@ def register(commands) -> None:
         action="store_true",
         help="keep the seconds of each stage and IK solve in the record (they change from run to run)",
     )
+    p.add_argument(
+        "--no-physics",
+        action="store_true",
+        help="feasible once reached and collision-free, without executing the plan in MuJoCo physics (faster)",
+    )
     p.set_defaults(run=run_teach)
 
     p = commands.add_parser("export", help="export a skill record to ITES, tasqsym or MoveIt")
@@ -59,7 +66,20 @@ def register(commands) -> None:
     p.add_argument("--db", metavar="FILE", help="affordance database")
     p.add_argument("-o", "--output", metavar="DIR", help="write check.json and a contact sheet check.png here")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--no-physics", action="store_true", help="skip the simulated lift (faster; collisions still checked)")
     p.set_defaults(run=run_check_map)
+
+    p = commands.add_parser(
+        "simulate",
+        help="execute a skill record in MuJoCo physics (exit 6 when it fails)",
+        description="Run the record's trajectories on the robot in MuJoCo physics with the object as a free body, "
+        "and report per skill step: contact, grasp, lift, carry, release, penetration, unplanned contacts.",
+    )
+    p.add_argument("record", help="skill record (YAML or JSON) written by lfo teach")
+    p.add_argument("-o", "--output", metavar="FILE.json", help="write the result as JSON")
+    p.add_argument("--frames", metavar="DIR", help="write PNG frames of the execution (10 per second) into DIR")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=run_simulate)
 
     p = commands.add_parser("render", help="picture of a record's robot at pre-grasp, grasp and release")
     p.add_argument("record", help="skill record (YAML or JSON) written by lfo teach")
@@ -111,6 +131,7 @@ def run_teach(args) -> int:
         kind=args.kind,
         grasp_type=args.grasp_type,
         timings=args.timings,
+        physics=not args.no_physics,
     )
     if args.output:
         save_record(result.record, args.output)
@@ -319,6 +340,38 @@ def run_export(args) -> int:
     return 0
 
 
+def run_simulate(args) -> int:
+    if args.frames:
+        from lfo_base.gl import select_backend
+
+        select_backend()  # before MuJoCo is imported: it reads MUJOCO_GL once
+    from lfo.skill.simulate import simulate_record
+    from lfo_base.atomic import write_atomic
+
+    def warn(message):
+        print(f"lfo: warning: {message}", file=sys.stderr)
+
+    result = simulate_record(args.record, frames=args.frames, warn=warn)
+    data = result.to_dict()
+    if args.output:
+        import json
+
+        write_atomic(args.output, json.dumps(data, indent=2) + "\n")
+    if args.json:
+        emit_json(data)
+    else:
+        for step in result.steps:
+            checks = ", ".join(f"{k} {v}" for k, v in step.checks.items())
+            print(f"{step.skill:8s} {'ok' if step.ok else 'FAILED'}  {checks}" + (f"  ({step.problem})" if step.problem else ""))
+        quality = result.grasp_quality
+        print(
+            f"grasp: {quality['contacts']} contact points on {', '.join(quality['links']) or 'no link'}, "
+            f"epsilon {quality['epsilon']:.3f}; deepest contact {result.max_penetration_m * 1e3:.1f} mm"
+        )
+        print("success" if result.success else f"FAILED: {result.reason}")
+    return 0 if result.success else EXIT_SIMULATION_FAILED
+
+
 def run_render(args) -> int:
     from lfo.skill.record import load_record
     from lfo.skill.render import render_record
@@ -353,7 +406,7 @@ def run_check_map(args) -> int:
     rows, plans = [], []
     for key in keys:
         for grasp in db.entries[key].support:
-            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "grasp")
+            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=not args.no_physics)
             grasp_wp = plan.steps[0].waypoints[-1] if plan.feasible else None
             span = plan.candidate.span if plan.candidate else None
             rows.append(
@@ -364,10 +417,12 @@ def run_check_map(args) -> int:
                     "grip": plan.candidate.label if plan.candidate else None,
                     "reason": None
                     if plan.feasible
-                    else (plan.rejected[-1]["reason"] if plan.rejected else "no candidate"),
+                    else (plan.rejected[0]["reason"] if plan.rejected else "no candidate"),
                     "position_error_m": grasp_wp.ik.position_error if grasp_wp else None,
                     "rotation_error_rad": grasp_wp.ik.rotation_error if grasp_wp else None,
                     "aperture_margin_m": (hand_map.frame.max_aperture - span) if span is not None else None,
+                    "clearance_m": round(min(plan.clearance, 0.02), 6) if plan.feasible else None,
+                    **_physics_columns(plan),
                     "approximated": hand_map[grasp].approximated,
                 }
             )
@@ -394,17 +449,32 @@ def run_check_map(args) -> int:
                     r["grasp_type"],
                     "yes" if r["feasible"] else "NO",
                     r["grip"] or "-",
-                    f"{r['position_error_m']:.1e}" if r["position_error_m"] is not None else "-",
                     f"{r['aperture_margin_m']:+.3f}" if r["aperture_margin_m"] is not None else "-",
+                    f"{r['clearance_m'] * 1e3:.1f}" if r["clearance_m"] is not None else "-",
+                    f"{r['lifted_m']:.3f}" if r["lifted_m"] is not None else "-",
+                    f"{r['epsilon']:.3f}" if r["epsilon"] is not None else "-",
                     r["reason"] or "",
                 )
                 for r in rows
             ),
-            ("object", "grasp type", "feasible", "grip", "IK pos err m", "aperture margin m", "reason"),
+            ("object", "grasp type", "feasible", "grip", "aperture margin m", "clearance mm", "lifted m", "epsilon", "reason"),
         )
     )
     print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible")
     return 0
+
+
+def _physics_columns(plan) -> dict:
+    """check-map's physics columns of a plan: lifted (m), grasp quality, or None when not simulated."""
+    sim = plan.simulation if plan.feasible else None
+    if sim is None:
+        return {"lifted_m": None, "contact_points": None, "epsilon": None}
+    pick = next((s for s in sim.steps if s.skill == "PICK"), None)
+    return {
+        "lifted_m": None if pick is None else pick.checks.get("lifted_m"),
+        "contact_points": sim.grasp_quality["contacts"],
+        "epsilon": sim.grasp_quality["epsilon"],
+    }
 
 
 def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) -> None:

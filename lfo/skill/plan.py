@@ -10,17 +10,22 @@ quaternions are (w, x, y, z).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from functools import partial
 
 import numpy as np
 import pinocchio as pin
 
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
+from lfo.skill.paths import Stop, colliding_links, follow, joints_between, path_clearance, poses_between
 from lfo.skill.record import Skill
+from lfo.skill.world import SkillWorld
 from lfo_base.errors import InputError
 from lfo_base.poses import rotation_about
 
 LIFT = 0.10  # m, along the detach direction
+BACK_OFF = (0.0, 0.005, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips
+PHYSICS_TRIES = 4  # candidates simulated at most before a plan gives up
 RETREAT = 0.10  # m, along the depart direction
 WIPE_STROKE = 0.10  # m, either side
 UP = np.array([0.0, 0.0, 1.0])
@@ -52,6 +57,9 @@ class PlannedStep:
     skill: Skill
     params: dict
     waypoints: list[Waypoint]
+    path: list[np.ndarray] = field(default_factory=list)  # every configuration the step passes, in order
+    times: np.ndarray | None = None  # s from the step's start, one per configuration of the path
+    velocities: np.ndarray | None = None  # (len(path), nq)
 
 
 @dataclass
@@ -69,6 +77,8 @@ class Plan:
     candidates_tried: int = 0
     approximated: str | None = None
     hand_efforts: dict[str, float] = field(default_factory=dict)
+    clearance: float | None = None  # m: the smallest clearance along the chosen plan's paths
+    simulation: object | None = None  # lfo.skill.simulate.Simulation of the chosen plan
 
 
 def _turned(pose: pin.SE3, axis: np.ndarray, centre: np.ndarray, angle: float) -> pin.SE3:
@@ -171,10 +181,15 @@ def plan_skill(
     *,
     backend: str = "pinocchio",
     max_candidates: int = 16,
+    physics: bool = True,
 ) -> Plan:
-    """Plan GRASP + the task's manipulation + RELEASE for ``obj`` placed as in ``scene``."""
-    from robots.ik import solve
+    """Plan GRASP + the task's manipulation + RELEASE for ``obj`` placed as in ``scene``.
 
+    A candidate is kept when every waypoint is reached, every motion is collision-free (see
+    :func:`_execute`) and, with ``physics``, its execution in MuJoCo physics succeeds (see
+    :mod:`lfo.skill.simulate`; at most :data:`PHYSICS_TRIES` candidates are simulated). The
+    rejected ones keep their reason.
+    """
     frame = hand_map.frame
     if frame is None or frame.link != robot.spec.tool_frame:
         raise InputError(
@@ -187,75 +202,166 @@ def plan_skill(
     base = np.zeros(3)
     candidates = grasp_candidates(obj, grasp, frame, scene.pose, base_position=base, table_height=scene.table_height)
     hand_open = {j: grasp.pregrasp[j] for j in robot.spec.hand_joints if j in grasp.pregrasp}
-    span = next((c.span for c in candidates), 0.05)
-    closed = grasp.closed(span)
-    hand_closed = {j: closed[j] for j in robot.spec.hand_joints if j in closed}
     efforts = {j: grasp.efforts[j] for j in robot.spec.hand_joints if j in grasp.efforts}
     flags = [] if task != "unknown" else ["unknown verb: grasp and a plain lift"]
     if grasp.approximated:
         flags.append(f"approximated by this hand: {grasp.approximated}")
-    rejected: list[dict] = []
+    world = SkillWorld(robot, hand_map, obj, scene)
     destination = scene.destination_or_default()
-    tried = 0
-
-    def outcome(chosen, steps) -> Plan:  # feasible when a candidate was chosen
-        return Plan(
-            robot.name,
-            grasp_type,
-            task,
-            feasible=chosen is not None,
-            candidate=chosen,
-            rejected=rejected,
-            steps=steps,
-            hand_open=hand_open,
-            hand_closed=hand_closed,
-            flags=flags,
-            candidates_tried=tried,
-            approximated=grasp.approximated,
-            hand_efforts=efforts,
-        )
-
+    plan = Plan(robot.name, grasp_type, task, False, None, [], [], hand_open, _closed(robot, grasp), flags)
+    plan.approximated, plan.hand_efforts = grasp.approximated, efforts
+    simulated = 0
     for candidate in candidates:
         if candidate.rejected:
-            rejected.append({"rank": candidate.rank, "candidate": candidate.label, "reason": candidate.rejected})
+            plan.rejected.append(_rejection(candidate.rank, candidate.label, Stop(candidate.rejected)))
             continue
-        if tried >= max_candidates:
+        if plan.candidates_tried >= max_candidates:
             break
-        tried += 1
-        closed = grasp.closed(candidate.span)
-        hand_closed = {j: closed[j] for j in robot.spec.hand_joints if j in closed}
-        grasp_wps = [
-            Waypoint("pre-grasp", candidate.pregrasp, "open"),
-            Waypoint("grasp", candidate.pose, "closed"),
-        ]
-        steps = [
-            PlannedStep(Skill.GRASP, {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, grasp_wps)
-        ]
-        steps += manipulation(task, candidate, scene.pose.translation, destination, base)
-        seed, failure = robot.home, None
-        for step in steps:
-            for wp in step.waypoints:
-                hand = hand_closed if wp.hand == "closed" and wp.name != "pre-grasp" else hand_open
-                result = solve(
-                    robot,
-                    wp.pose,
-                    seed_q=seed,
-                    hand=hand,
-                    backend=backend,
-                    rng=candidate.rank,
-                )
-                wp.q, wp.ik = result.q, result
-                if not result.converged:
-                    failure = (
-                        f"IK for {wp.name!r} not reached ({result.reason}; error {result.position_error:.3g} m, "
-                        f"{result.rotation_error:.3g} rad)"
-                    )
-                    break
-                seed = result.q
-            if failure:
+        plan.candidates_tried += 1
+        hand_closed = plan.hand_closed
+        # A pinch may hold the object nearer the fingertips where the hand or the fingertips would touch.
+        for back in BACK_OFF if grasp.contact == "pads" else (0.0,):
+            trial = _backed_off(candidate, back)
+            steps = [_grasp_step(trial)] + manipulation(task, trial, scene.pose.translation, destination, base)
+            failure, where = _execute(robot, world, candidate.rank, steps, hand_open, hand_closed, backend)
+            if failure is None:
+                _time(robot, steps)
+                plan.clearance = world.last_clearance
+                if physics:
+                    plan.simulation = _simulate(robot, hand_map, obj, scene, steps, hand_closed, efforts)
+                    simulated += 1
+                    if not plan.simulation.success:
+                        failure = Stop(f"in physics, {plan.simulation.reason}", steps[0].waypoints[-1].q)
+            if failure is None:
+                plan.feasible, plan.candidate, plan.steps, plan.hand_closed = True, trial, steps, hand_closed
+                return plan
+            if where != "grasp":
                 break
-        if failure is None:
-            return outcome(candidate, steps)
-        rejected.append({"rank": candidate.rank, "candidate": candidate.label, "reason": failure})
+        plan.rejected.append(_rejection(candidate.rank, trial.label, failure))
+        if simulated >= PHYSICS_TRIES:
+            break
     flags.append("no feasible grasp candidate")
-    return outcome(None, [])
+    return plan
+
+
+def _rejection(rank: int, label: str, stop: Stop) -> dict:
+    """A rejected candidate as records keep it: why, and where (configuration, colliding links)."""
+    entry = {"rank": rank, "candidate": label, "reason": stop.message, "links": list(stop.links)}
+    if stop.q is not None:
+        entry["q"] = [round(float(v), 7) for v in stop.q]
+    return entry
+
+
+def _time(robot, steps: list[PlannedStep]) -> None:
+    """Give every step's path its times and velocities (:mod:`lfo.skill.timing`)."""
+    from lfo.skill.timing import time_path
+
+    for step in steps:
+        step.times, step.velocities = time_path(robot, step.path)
+
+
+def _simulate(robot, hand_map, obj, scene, steps: list[PlannedStep], hand_closed, efforts):
+    """Execute the planned steps in MuJoCo physics (:mod:`lfo.skill.simulate`)."""
+    from lfo.skill.simulate import Motion, simulate_motions
+
+    motions = []
+    for step in steps:
+        destination = step.params.get("destination_m")
+        destination = None if destination is None else np.asarray(destination, dtype=float)
+        motions.append(Motion(step.skill, step.times, np.asarray(step.path), destination))
+    return simulate_motions(robot, hand_map, obj, scene, motions, hand_closed, efforts)
+
+
+def _grasp_step(candidate: GraspCandidate) -> PlannedStep:
+    waypoints = [Waypoint("pre-grasp", candidate.pregrasp, "open"), Waypoint("grasp", candidate.pose, "closed")]
+    return PlannedStep(Skill.GRASP, {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, waypoints)
+
+
+def _backed_off(candidate: GraspCandidate, distance: float) -> GraspCandidate:
+    """The candidate with the hand ``distance`` m further back along its approach."""
+    if distance == 0:
+        return candidate
+    back = -distance * candidate.approach
+    return replace(
+        candidate,
+        grip=f"{candidate.grip} {distance * 1e3:.0f} mm out",
+        pose=pin.SE3(candidate.pose.rotation, candidate.pose.translation + back),
+        pregrasp=pin.SE3(candidate.pregrasp.rotation, candidate.pregrasp.translation + back),
+    )
+
+
+def _phase(world: SkillWorld, grip, placed):
+    """The check of the current phase: before the grasp, holding the object, after letting go."""
+    if placed is not None:
+        return partial(world.released, object_pose=placed)
+    if grip is not None:
+        return partial(world.holding, grip=grip)
+    return world.free
+
+
+def _closed(robot, grasp) -> dict[str, float]:
+    """The hand's commanded closed posture: the map's tightest (its small span), so that the
+    fingers press on the object with the efforts of the map, whatever its size."""
+    closed = grasp.closed(grasp.aperture[0])
+    return {j: closed[j] for j in robot.spec.hand_joints if j in closed}
+
+
+def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand_open, hand_closed, backend):
+    """Solve the waypoints and the motions between them; fill in each waypoint's ``q`` and ``ik``
+    and each step's dense ``path``. (None, None) when all is reached and clear, else (a
+    :class:`lfo.skill.paths.Stop` saying why not, the waypoint where it failed).
+
+    The pre-grasp is solved from home with seeded restarts and taken only if it and the
+    joint-space line from home to it are collision-free; every later waypoint is reached by
+    following the straight (screw) motion to it at 5 mm / 2 degree samples, each checked. The
+    hand closes at the grasp (the object then rides with it) and opens at the release.
+    """
+    from robots.ik import REASON_REJECTED, solve
+
+    home = robot.with_hand(robot.home, hand_open)
+
+    def clear_from_home(q: np.ndarray) -> bool:
+        return world.free(q).distance >= 0 and path_clearance(joints_between(home, q), world.free)[1] is None
+
+    first = steps[0].waypoints[0]
+    result = solve(robot, first.pose, seed_q=home, backend=backend, rng=rank, accept=clear_from_home)
+    first.q, first.ik = result.q, result
+    if not result.converged:
+        if result.reason != REASON_REJECTED:
+            message = f"IK for 'pre-grasp' not reached ({result.reason}; error {result.position_error:.3g} m)"
+            return Stop(message, result.q), first.name
+        there = world.free(result.q)
+        if there.distance < 0:
+            return Stop(f"pre-grasp collides: {there.describe()}", result.q, colliding_links(there)), first.name
+        moving = path_clearance(joints_between(home, result.q), world.free)[1]
+        return Stop(f"pre-grasp collides: the move from home, {moving.message}", moving.q, moving.links), first.name
+    steps[0].path = joints_between(home, result.q)
+    closest = path_clearance(steps[0].path, world.free)[0]
+    q, pose, grip, placed = result.q, first.pose, None, None
+    for step in steps:
+        for wp in step.waypoints[1 if step is steps[0] else 0 :]:
+            check = _phase(world, grip, placed)
+            at_grasp = world.touching if wp.hand == "closed" and grip is None else None
+            reached, stop, nearest = follow(robot, q, poses_between(pose, wp.pose), check, last_check=at_grasp, backend=backend)
+            step.path += [r.q for r in reached]
+            closest = min(closest, nearest)
+            if stop is not None:
+                return Stop(f"moving to {wp.name!r}, {stop.message}", stop.q, stop.links), wp.name
+            q, pose, wp.ik = reached[-1].q, wp.pose, reached[-1]
+            if wp.hand == "closed" and grip is None:  # close on the object: from now on it rides with the hand
+                q = world.close(q, hand_closed)
+                grip = robot.fk(q).actInv(world.scene.pose)
+                clearance = world.holding(q, grip)
+            elif wp.hand == "open" and grip is not None and placed is None:  # let go where the hand is
+                q, placed = robot.with_hand(q, hand_open), robot.fk(q) * grip
+                clearance = world.released(q, placed)
+            else:
+                clearance = None
+            if clearance is not None:
+                step.path.append(q)
+                if clearance.distance < 0:
+                    action = "closing" if placed is None else "opening"
+                    return Stop(f"{action} the hand at {wp.name!r}: {clearance.describe()}", q, colliding_links(clearance)), wp.name
+            wp.q = q
+    world.last_clearance = closest
+    return None, None

@@ -21,6 +21,7 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 import pinocchio as pin
 from pydantic import Field, StrictBool, StrictStr, model_validator
 
@@ -119,8 +120,26 @@ class HandPosture(FileModel):
         return self
 
 
+class Trajectory(FileModel):
+    """A step's motion as a controller runs it: every joint (``robot.joint_names`` order, rad
+    or m) at each time (s from the step's start), timed within the joints' limits."""
+
+    times: list[NonNegative]
+    positions: list[list[Number]]
+    velocities: list[list[Number]]
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Trajectory:
+        if not len(self.times) == len(self.positions) == len(self.velocities):
+            raise field_error("positions", "needs one position and one velocity per time")
+        if any(b < a for a, b in zip(self.times, self.times[1:], strict=False)):
+            raise field_error("times", "must not decrease")
+        return self
+
+
 class _Step(FileModel):
     waypoints: Annotated[list[WaypointRecord], Field(min_length=1)]
+    trajectory: Trajectory | None = Field(default=None, exclude_if=_none_left_out)  # absent in infeasible plans
 
 
 class GraspSkill(_Step):
@@ -280,6 +299,44 @@ class RejectedCandidate(FileModel):
     rank: Count
     candidate: StrictStr
     reason: StrictStr
+    links: list[Name] = []  # the links (and obstacles) that collide where it failed
+    q: list[Number] | None = None  # the configuration where it failed (robot.joint_names order)
+
+
+class GraspQuality(FileModel):
+    """The grasp in physics once closed: contact points and links of the hand on the object, and
+    the Ferrari-Canny epsilon (0: the contacts cannot resist every wrench)."""
+
+    contacts: Count
+    links: list[Name]
+    epsilon: NonNegative
+
+
+class PhysicsStep(FileModel):
+    skill: Skill
+    ok: StrictBool
+    problem: StrictStr | None = None
+    checks: dict[Name, Number | StrictBool] = {}
+
+
+class PhysicsCheck(FileModel):
+    """The record executed in MuJoCo physics (:mod:`lfo.skill.simulate`)."""
+
+    success: StrictBool
+    reason: StrictStr | None
+    max_penetration_m: NonNegative
+    unexpected_contacts: list[StrictStr]
+    seconds_simulated: NonNegative
+    grasp_quality: GraspQuality
+    steps: list[PhysicsStep]
+
+
+class Verification(FileModel):
+    """How the plan was checked: collisions along every path, and (unless switched off) physics."""
+
+    collision_free: StrictBool
+    clearance_m: Number | None = None  # the smallest distance along the chosen paths (m, at most 0.02)
+    physics: PhysicsCheck | None = None  # None: not simulated (--no-physics)
 
 
 class SkillRecord(FileModel):
@@ -299,6 +356,7 @@ class SkillRecord(FileModel):
     flags: list[StrictStr] = []
     rejected_candidates: list[RejectedCandidate] = []
     skills: list[SkillStep]
+    verification: Verification | None = None
     timings: dict[Name, NonNegative] | None = Field(default=None, exclude_if=_none_left_out)  # s, with --timings
 
     @model_validator(mode="after")
@@ -379,6 +437,25 @@ def record_robot(record: SkillRecord, record_path: str | Path | None = None, war
     if robot.joint_names != list(record.robot.joint_names):
         raise InputError(f"robot {robot.name!r} now has other joints than the record's: it cannot show this record")
     return robot
+
+
+def record_object(record: SkillRecord):
+    """The record's object: the catalog's, stretched to the recorded size, or the generic stand-in."""
+    from grasp_map.catalog import default_catalog, generic_object
+
+    catalog, key = default_catalog(), record.object.key
+    if key not in catalog:
+        return generic_object(key)
+    return catalog[key].scaled(tuple(float(a / b) for a, b in zip(record.object.size_m, catalog[key].size, strict=True)))
+
+
+def record_scene(record: SkillRecord):
+    """The record's scene: the object's pose and table, and the destination of a PLACE or BRING."""
+    from lfo.skill.scene import Scene
+
+    carry = record.first(Skill.PLACE) or record.first(Skill.BRING)
+    destination = None if carry is None else np.asarray(carry.destination_m, dtype=float)
+    return Scene(record.object.key, record.object.pose.se3(), record.object.table_height_m, destination=destination)
 
 
 def json_schema() -> dict:

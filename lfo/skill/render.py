@@ -1,7 +1,11 @@
-"""Offscreen MuJoCo pictures of a robot holding a posture next to an object stand-in.
+"""Offscreen MuJoCo pictures of a robot, the table and the object stand-in, posed as a record says.
 
 The robot is drawn with its URDF collision shapes (the visual meshes are COLLADA, which
-MuJoCo cannot read), on a table, with the object's primitives at their pose.
+MuJoCo cannot read), on the table the planner checks against (:mod:`lfo.skill.world`),
+with the object's primitives where it is at each moment: where the physics check put it
+when the record was simulated, else carried rigidly by the hand from the grasp on. An
+infeasible record shows the robot where its best candidate failed, the links that collide
+there in red.
 """
 
 from __future__ import annotations
@@ -9,14 +13,17 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from lfo.skill.record import SkillRecord
+from lfo.skill.record import Skill, SkillRecord
+from lfo.skill.world import TABLE_HALF
 from lfo_base.mj import import_mujoco
 from lfo_base.poses import quaternion_wxyz
 
-TABLE_SIZE = (0.5, 0.6, 0.02)  # half sizes (m)
+ROBOT_RGBA, HIT_RGBA = [0.75, 0.75, 0.78, 1.0], [0.95, 0.15, 0.1, 1.0]
 
 
 class RobotRenderer:
+    """Pictures of ``robot`` with ``obj`` (its pose given per picture) on a table at ``table_height``."""
+
     def __init__(self, robot, obj, object_pose: pin.SE3, table_height: float, size: int = 320):
         from lfo_base.gl import select_backend
 
@@ -31,12 +38,12 @@ class RobotRenderer:
         spec.add_material(name="lfo_object", rgba=[0.85, 0.2, 0.2, 1])
         for geom in spec.geoms:
             geom.contype, geom.conaffinity, geom.group = 0, 0, 0
-            geom.rgba = [0.75, 0.75, 0.78, 1]
+            geom.rgba = ROBOT_RGBA
         world.add_geom(
             type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=list(TABLE_SIZE),
+            size=list(TABLE_HALF),
             material="lfo_table",
-            pos=[*object_pose.translation[:2].tolist(), table_height - TABLE_SIZE[2]],
+            pos=[*object_pose.translation[:2].tolist(), table_height - TABLE_HALF[2]],
             contype=0,
             conaffinity=0,
         )
@@ -48,9 +55,7 @@ class RobotRenderer:
             contype=0,
             conaffinity=0,
         )
-        body = world.add_body(
-            name="lfo_object", pos=object_pose.translation.tolist(), quat=quaternion_wxyz(object_pose).tolist()
-        )
+        body = world.add_body(name="lfo_object", mocap=True)
         for part in obj.parts:
             kind, kwargs = _geom(part, mujoco)
             body.add_geom(
@@ -64,20 +69,32 @@ class RobotRenderer:
         self.model.vis.headlight.diffuse[:] = 0.5
         self.data = mujoco.MjData(self.model)
         self.addresses = joint_addresses(self.model, robot.spec, prefix)
-        self.robot = robot
+        self.robot, self.object_pose, self.prefix = robot, object_pose, prefix
         self.renderer = mujoco.Renderer(self.model, size, size)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
         self.camera.lookat[:] = [*(0.6 * object_pose.translation[:2]).tolist(), table_height + 0.25]
         self.camera.distance, self.camera.azimuth, self.camera.elevation = 1.6, -140.0, -22.0
         self._mj = mujoco
+        self._mocap = int(self.model.body_mocapid[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "lfo_object")])
+        self._links = {}  # robot geom -> its link
+        for g in range(self.model.ngeom):
+            body = int(self.model.geom_bodyid[g])
+            name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_BODY, body) or ""
+            if body != 0 and name != "lfo_object":
+                self._links[g] = name[len(prefix) :] if prefix and name.startswith(prefix) else name
 
-    def render(self, q: np.ndarray) -> np.ndarray:
-        """(size, size, 3) uint8 picture of the robot at Pinocchio configuration ``q``."""
-        model = self.robot.model
+    def render(self, q: np.ndarray, object_pose: pin.SE3 | None = None, highlight=()) -> np.ndarray:
+        """(size, size, 3) uint8 picture at Pinocchio configuration ``q`` with the object at
+        ``object_pose`` (default: where it started) and the ``highlight`` links in red."""
+        model, mj = self.robot.model, self._mj
         for j in range(1, model.njoints):
             self.data.qpos[self.addresses[model.names[j]]] = q[model.idx_qs[j]]
-        self._mj.mj_kinematics(self.model, self.data)
+        pose = self.object_pose if object_pose is None else object_pose
+        self.data.mocap_pos[self._mocap], self.data.mocap_quat[self._mocap] = pose.translation, quaternion_wxyz(pose)
+        for g, link in self._links.items():
+            self.model.geom_rgba[g] = HIT_RGBA if link in highlight else ROBOT_RGBA
+        mj.mj_kinematics(self.model, self.data)
         self.renderer.update_scene(self.data, camera=self.camera)
         return self.renderer.render().copy()
 
@@ -92,7 +109,8 @@ def _geom(part, mujoco):
 
 
 def render_record(record: SkillRecord, out, size: int = 320, *, record_path=None, warn=None):
-    """A PNG of the robot at pre-grasp and at grasp (and the last waypoint), labelled; ``size`` in pixels.
+    """A PNG of the record, labelled panels of ``size`` pixels: a feasible record at pre-grasp,
+    grasp and where the hand lets go; an infeasible one where its best candidate failed.
 
     The robot comes from the record's robot file (or the shipped robot it names); ``warn`` is
     told when that file changed since the record was made.
@@ -101,40 +119,69 @@ def render_record(record: SkillRecord, out, size: int = 320, *, record_path=None
 
     from PIL import Image, ImageDraw
 
-    from lfo.skill.record import record_robot
+    from lfo.skill.record import record_object, record_robot
     from lfo_base.atomic import write_atomic
     from lfo_base.errors import InputError
 
     if not 64 <= size <= 2048:
         raise InputError(f"--size must be between 64 and 2048 pixels, got {size}")
-    grasp = record.grasp
-    if grasp is None:
-        raise InputError("the record has no feasible grasp to render")
+    from lfo_base.gl import select_backend
+
+    select_backend()  # before the physics check imports MuJoCo: it reads MUJOCO_GL once
     robot = record_robot(record, record_path, warn)
-    waypoints = grasp.waypoints + [record.skills[-1].waypoints[0]]
-    renderer = RobotRenderer(robot, _record_object(record), record.object.pose.se3(), record.object.table_height_m, size)
+    panels = _panels(record, robot) if record.feasible else _failure_panel(record, robot)
+    renderer = RobotRenderer(robot, record_object(record), record.object.pose.se3(), record.object.table_height_m, size)
     try:
-        panels = []
-        for wp in waypoints:
-            image = Image.fromarray(renderer.render(np.asarray(wp.q)))
-            ImageDraw.Draw(image).text((6, 6), f"{robot.name}: {wp.name}", fill=(255, 255, 255))
-            panels.append(image)
+        images = []
+        for label, q, object_pose, highlight in panels:
+            image = Image.fromarray(renderer.render(np.asarray(q), object_pose, highlight))
+            ImageDraw.Draw(image).text((6, 6), f"{robot.name}: {label}", fill=(255, 255, 255))
+            images.append(image)
     finally:
         renderer.close()
-    sheet = Image.new("RGB", (size * len(panels), size))
-    for i, panel in enumerate(panels):
+    sheet = Image.new("RGB", (size * len(images), size))
+    for i, panel in enumerate(images):
         sheet.paste(panel, (i * size, 0))
     buffer = io.BytesIO()
     sheet.save(buffer, format="PNG")
     return write_atomic(out, buffer.getvalue())
 
 
-def _record_object(record: SkillRecord):
-    """The record's object: the catalog's, stretched to the recorded size, or the generic stand-in."""
-    from grasp_map.catalog import default_catalog
-    from lfo.skill.teach import generic_object
+def _panels(record: SkillRecord, robot) -> list[tuple]:
+    """(label, q, object pose, highlighted links) of the pre-grasp, the grasp and the release."""
+    grasp, release = record.grasp, record.skills[-1]
+    start = record.object.pose.se3()
+    at_grasp = np.asarray(grasp.waypoints[-1].q)
+    letting_go = np.asarray(release.waypoints[0].q)
+    carried = robot.fk(letting_go) * robot.fk(at_grasp).actInv(start)  # held rigidly from the grasp on
+    simulated = _simulated_object(record, robot)
+    if simulated is not None:
+        carried = simulated
+    return [
+        (grasp.waypoints[0].name, grasp.waypoints[0].q, start, ()),
+        (grasp.waypoints[-1].name, at_grasp, start, ()),
+        (release.waypoints[0].name, letting_go, carried, ()),
+    ]
 
-    catalog, key = default_catalog(), record.object.key
-    if key not in catalog:
-        return generic_object(key)
-    return catalog[key].scaled(tuple(np.divide(record.object.size_m, catalog[key].size)))
+
+def _simulated_object(record: SkillRecord, robot) -> pin.SE3 | None:
+    """Where physics has the object as the hand lets go, for a record that was simulated."""
+    if record.verification is None or record.verification.physics is None:
+        return None
+    from grasp_map.hand_map import hand_map_for
+    from lfo.skill.record import record_object, record_scene
+    from lfo.skill.simulate import simulate
+
+    result = simulate(record, robot, hand_map_for(robot), record_object(record), record_scene(record))
+    index = next((i for i, s in enumerate(record.skills) if s.skill is Skill.RELEASE), len(record.skills)) - 1
+    return result.object_poses[index] if 0 <= index < len(result.object_poses) else None
+
+
+def _failure_panel(record: SkillRecord, robot) -> list[tuple]:
+    """One panel: the robot where the best-ranked rejected candidate failed (home if none got that
+    far), its colliding links in red, labelled with the reason."""
+    failed = next((c for c in record.rejected_candidates if c.q is not None), None)
+    if failed is None:
+        reason = record.rejected_candidates[0].reason if record.rejected_candidates else "no candidate"
+        return [(f"NOT feasible: {reason}"[:90], robot.home, None, ())]
+    return [(f"NOT feasible: {failed.reason}"[:90], np.asarray(failed.q), None, tuple(failed.links))]

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from grasp_map.catalog import ObjectSpec
+from grasp_map.catalog import GENERIC_SIZE, ObjectSpec, generic_object
 from lfo.skill.record import (
     GraspSkill,
     HandPosture,
@@ -18,21 +18,6 @@ from lfo.skill.record import (
     WaypointRecord,
     sha256_of,
 )
-
-GENERIC_SIZE = 0.06  # m, the box that stands in for an object the catalog does not know
-
-
-def generic_object(key: str, scale=(1.0, 1.0, 1.0)) -> ObjectSpec:
-    """A 6 cm box with every grip kind, for objects the catalog does not know."""
-    h = GENERIC_SIZE / 2
-    side = {"center": (0.0, 0.0, h), "axis": (0.0, 0.0, 1.0), "approach": (1.0, 0.0, 0.0), "span": GENERIC_SIZE}
-    top = {"center": (0.0, 0.0, 2 * h - 0.01), "axis": (0.0, 1.0, 0.0), "approach": (0.0, 0.0, -1.0)}
-    grips = {kind: side for kind in ("body", "handle", "neck", "stem")}
-    grips.update({kind: {**top, "span": GENERIC_SIZE, "depth": 0.02} for kind in ("top", "edge", "rim")})
-    spec = ObjectSpec.model_validate(
-        {"shape": "box", "size": [GENERIC_SIZE] * 3, "parts": [{"role": "body", "box": [h, h, h], "pos": [0, 0, h]}], "grips": grips}
-    )
-    return spec.model_copy(update={"key": key}).scaled(scale)
 
 
 @dataclass
@@ -80,11 +65,14 @@ class Teacher:
         kind: str = "varied",
         grasp_type: str | None = None,
         timings: bool = False,
+        physics: bool = True,
     ) -> Teaching:
         """Parse, recognise (unless ``grasp_type`` is given), plan and build the record.
 
         ``robot_name`` is a shipped robot's name or a robot file. With ``timings`` the record
         keeps the seconds of each stage and of every IK solve (they differ from run to run).
+        Without ``physics`` a plan is feasible when it is reached and collision-free, without
+        its execution in MuJoCo physics.
         """
         from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
@@ -124,7 +112,7 @@ class Teacher:
         robot = load_robot(robot_name)
         hand_map = hand_map_for(robot)
         t = time.perf_counter()
-        plan = plan_skill(robot, hand_map, obj, scene, chosen, parsed.task, backend=self.backend)
+        plan = plan_skill(robot, hand_map, obj, scene, chosen, parsed.task, backend=self.backend, physics=physics)
         clock.planning = time.perf_counter() - t
         plan.flags = flags + plan.flags
         record = build_record(
@@ -181,6 +169,15 @@ def _waypoint(wp, timings: bool) -> WaypointRecord:
     )
 
 
+def _trajectory(step) -> dict:
+    """The step's timed path (:mod:`lfo.skill.timing`)."""
+    return {
+        "times": [round(float(t), 4) for t in step.times],
+        "positions": [list(_rounded(q)) for q in step.path],
+        "velocities": [[round(float(v), 5) for v in row] for row in step.velocities],
+    }
+
+
 def _grasp_step(step, plan, robot, taxonomy, waypoints) -> GraspSkill:
     grasp_type, candidate = taxonomy[plan.grasp_type], plan.candidate
     hand_joints = list(robot.spec.hand_joints)
@@ -207,6 +204,20 @@ def _grasp_step(step, plan, robot, taxonomy, waypoints) -> GraspSkill:
     )
 
 
+def _verification(plan) -> dict | None:
+    """What the plan was checked with: collisions always, physics when it was simulated."""
+    if not plan.feasible:
+        return None
+    clearance = None if plan.clearance is None else round(float(min(plan.clearance, 0.02)), 6)
+    physics = None
+    if plan.simulation is not None:
+        physics = {k: v for k, v in plan.simulation.to_dict().items()}
+        physics["steps"] = [
+            {"skill": s.skill, "ok": s.ok, "problem": s.problem, "checks": s.checks} for s in plan.simulation.steps
+        ]
+    return {"collision_free": True, "clearance_m": clearance, "physics": physics}
+
+
 def _rounded_probabilities(recognition: dict) -> dict:
     """The recognition with its distributions to 1e-6, so that the last bits of a CNN forward
     (which vary with the machine's threads and BLAS) do not change the record."""
@@ -227,10 +238,11 @@ def build_record(
     for step in plan.steps:
         waypoints = [_waypoint(wp, timings is not None) for wp in step.waypoints]
         if step.skill == Skill.GRASP:
-            skills.append(_grasp_step(step, plan, robot, taxonomy, waypoints))
+            entry = _grasp_step(step, plan, robot, taxonomy, waypoints).model_dump()
         else:
             params = {k: (_rounded(v) if isinstance(v, list) else v) for k, v in step.params.items()}
-            skills.append({"skill": step.skill, **params, "waypoints": waypoints})
+            entry = {"skill": step.skill, **params, "waypoints": waypoints}
+        skills.append({**entry, "trajectory": _trajectory(step)})
     spec = robot.spec
     data = {
         "frame": f"{robot.name} base",
@@ -261,6 +273,7 @@ def build_record(
         "flags": list(plan.flags) + list(recognition.get("flags", [])),
         "rejected_candidates": plan.rejected,
         "skills": skills,
+        "verification": _verification(plan),
         "timings": timings,
     }
     return validate(data, "the new skill record")

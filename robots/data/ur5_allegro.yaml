@@ -28,3 +28,7 @@ home:                             # rad; a bent-elbow pose away from the UR5's s
   wrist_2_joint: -1.5708
   wrist_3_joint: 0.0
 limits: urdf
+# Link pairs left out of the self-collision check beyond the UR5's SRDF: the thumb's rotation
+# link sits inside the palm's collision box by construction (10 mm at every posture).
+disabled_collisions:
+  - [palm_link, link_13.0]

@@ -13,6 +13,8 @@ tips: {index: link_3.0_tip, middle: link_7.0_tip, ring: link_11.0_tip, thumb: li
 # The pads point (where a pinch holds the object) is in front of the fingertips' closing arc.
 frame: {link: palm_link, palm: [0.011, 0.0, -0.0475], normal: [1, 0, 0], fingers: [0, 0, 1], across: [0, 1, 0],
         pads: [0.06, 0.02, 0.09], max_aperture: 0.12}
+# The links that may touch the object once it is grasped (everything else must keep clear).
+contact_links: [palm_link, link_0.0, link_1.0, link_2.0, link_3.0, link_4.0, link_5.0, link_6.0, link_7.0, link_8.0, link_9.0, link_10.0, link_11.0, link_12.0, link_13.0, link_14.0, link_15.0, link_3.0_tip, link_7.0_tip, link_11.0_tip, link_15.0_tip]
 rest: {joint_12.0: 0.6}
 variation: 0.0
 grasps:

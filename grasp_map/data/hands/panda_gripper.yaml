@@ -11,6 +11,8 @@ tips: {thumb: panda_leftfinger, index: panda_rightfinger}
 # z points out of the hand (the approach); both "normal" and "fingers" are the approach.
 frame: {link: panda_hand_tcp, palm: [0, 0, 0], normal: [0, 0, 1], fingers: [0, 0, 1], across: [1, 0, 0],
         pads: [0, 0, 0], max_aperture: 0.08}
+# The links that may touch the object once it is grasped (everything else must keep clear).
+contact_links: [panda_hand, panda_leftfinger, panda_rightfinger]
 rest: {panda_finger_joint1: 0.04, panda_finger_joint2: 0.04}
 variation: 0.0
 grasps:

@@ -1,0 +1,501 @@
+"""Executing a skill record in MuJoCo physics: does the grasp make contact, lift, hold, carry, let go?
+
+The scene: the robot's URDF collision geometry with its URDF masses, gravity compensated
+and driven by position actuators (arm joints within their URDF efforts, hand joints within
+the grasp map's efforts, the URDF's elsewhere; the URDF's joint damping and friction, which
+freeze the Allegro's fingers in MuJoCo, are replaced by light damping); the table as it is
+drawn; the object as a free body of its catalog mass (spread over its stand-in's parts by
+volume), friction :data:`FRICTION`. The arm follows the record's timed trajectory; the hand
+is open until the grasp, then commanded to the recorded closed posture (past contact, so it
+presses with its efforts) until the release. After the lift the arm holds still for
+:data:`HOLD` seconds. Checks, per step: contact made and grasped (GRASP), lifted by at least
+:data:`LIFT` and still held after the hold (PICK), carried to the destination within
+:data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
+contacts nobody planned (links other than the hand's contact links on the object, the robot
+on the table).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from lfo.skill.record import Skill, SkillRecord
+from lfo.skill.timing import DWELL
+from lfo.skill.world import OBJECT, TABLE, object_primitives, table_obstacle
+from lfo_base.mj import import_mujoco
+from lfo_base.poses import quaternion_wxyz
+
+TIMESTEP = 0.002  # s
+TICK = 0.01  # s between new servo targets along the trajectory
+FRICTION = 1.0  # sliding friction of the object, the table and the hand
+SETTLE = 0.3  # s at home before the motion starts
+HOLD = 1.0  # s: the arm holds still after the lift, and the object must stay in the hand
+LIFT = 0.08  # m: how far the object must rise with the hand
+CARRY = 0.02  # m: how close to the destination a carried or placed object must end
+DROP = 0.01  # m: how far the object may move in the hand while held
+PENETRATION = 0.005  # m: deeper contacts are a failure
+ARM_KP, HAND_KP = 4000.0, 20.0  # N m/rad (N/m): position servo stiffness of arm and hand joints
+DEFAULT_DENSITY = 500.0  # kg/m^3, for objects the catalog gives no mass
+# Stiff contacts on the object: MuJoCo's default (0.02 s) lets light fingers sink centimetres into it.
+SOLREF, SOLIMP = (0.004, 1.0), (0.95, 0.99, 0.001, 0.5, 2.0)
+
+
+@dataclass
+class StepOutcome:
+    """What happened during one skill step."""
+
+    skill: str
+    ok: bool
+    checks: dict[str, float | bool] = field(default_factory=dict)
+    problem: str | None = None
+
+
+@dataclass
+class Simulation:
+    """The outcome of executing a record: ``success`` and, if not, the first ``reason``."""
+
+    success: bool
+    reason: str | None
+    steps: list[StepOutcome]
+    max_penetration_m: float
+    unexpected_contacts: list[str]
+    object_poses: list[pin.SE3]  # at the end of each step
+    seconds_simulated: float
+    grasp_quality: dict = field(default_factory=lambda: {"contacts": 0, "links": [], "epsilon": 0.0})
+
+    def to_dict(self) -> dict:
+        return {
+            "success": self.success,
+            "reason": self.reason,
+            "grasp_quality": self.grasp_quality,
+            "max_penetration_m": round(self.max_penetration_m, 6),
+            "unexpected_contacts": self.unexpected_contacts,
+            "seconds_simulated": round(self.seconds_simulated, 3),
+            "steps": [{"skill": s.skill, "ok": s.ok, "problem": s.problem, **s.checks} for s in self.steps],
+        }
+
+
+class PhysicsScene:
+    """The MuJoCo model of a record's robot, table and object, ready to run."""
+
+    def __init__(self, robot, hand_map, obj, scene, efforts: dict[str, float]):
+        from robots.model import joint_addresses, robot_spec
+
+        mujoco = import_mujoco()
+        spec, prefix = robot_spec(robot.spec, geometry=True, inertia=True)
+        spec.option.timestep, spec.option.impratio = TIMESTEP, 10.0
+        spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+        spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        contact_links = {link for link in hand_map.contact_links}
+        for body in spec.bodies:
+            body.gravcomp = 1.0
+        for geom in spec.geoms:
+            geom.friction = [FRICTION, 0.005, 0.0001]
+            geom.rgba = [0.75, 0.75, 0.78, 1.0]
+        for joint in spec.joints:
+            joint.damping, joint.frictionloss, joint.armature = [0.5, 0.0, 0.0], 0.0, 0.01
+        for first, second in robot.spec.disabled_collisions:
+            a, b = _body(spec, first, prefix), _body(spec, second, prefix)
+            if a and b:
+                spec.add_exclude(bodyname1=a, bodyname2=b)
+        self._add_actuators(spec, robot, prefix, efforts, mujoco)
+        self._add_table_and_object(spec, obj, scene, mujoco)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self.robot, self.scene, self._mj = robot, scene, mujoco
+        addresses = joint_addresses(self.model, robot.spec, prefix)
+        names = robot.model.names
+        self.qpos_of = np.array([addresses[names[j]] for j in range(1, robot.model.njoints)])
+        self.q_of = np.array([robot.model.idx_qs[j] for j in range(1, robot.model.njoints)])
+        self.object_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, OBJECT)
+        self.tool_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, _body(spec, robot.spec.tool_frame, prefix))
+        self.owner = _owners(self.model, prefix, mujoco)
+        self.contact_links = contact_links
+
+    def _add_actuators(self, spec, robot, prefix: str, efforts: dict[str, float], mujoco) -> None:
+        """A position servo on every arm and hand joint, its force within the joint's effort."""
+        model = robot.model
+        for j in range(1, model.njoints):
+            name = model.names[j]
+            hand = name in robot.spec.hand_joints
+            limit = efforts.get(name) if hand and name in efforts else float(model.effortLimit[model.idx_vs[j]])
+            kp = HAND_KP if hand else ARM_KP
+            if hand and model.joints[j].shortname().startswith("JointModelP"):
+                kp = 2000.0  # N/m: a prismatic finger
+            actuator = spec.add_actuator(name=f"servo/{name}", target=_joint(spec, name, prefix))
+            actuator.trntype = mujoco.mjtTrn.mjTRN_JOINT
+            actuator.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp) * (0.05 if hand else 1.0))
+            actuator.forcelimited = True
+            actuator.forcerange = [-limit, limit]
+
+    def _add_table_and_object(self, spec, obj, scene, mujoco) -> None:
+        table = table_obstacle(scene)
+        for primitive in table.primitives:
+            pose = table.pose * primitive.pose
+            spec.worldbody.add_geom(
+                name=TABLE,
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=list(primitive.size),
+                pos=pose.translation.tolist(),
+                quat=quaternion_wxyz(pose).tolist(),
+                friction=[FRICTION, 0.005, 0.0001],
+                rgba=[0.55, 0.42, 0.3, 1.0],
+            )
+        spec.worldbody.add_light(pos=[0.5, -0.5, 2.0], dir=[-0.2, 0.2, -1.0], diffuse=[0.8, 0.8, 0.8], castshadow=False)
+        body = spec.worldbody.add_body(
+            name=OBJECT, pos=scene.pose.translation.tolist(), quat=quaternion_wxyz(scene.pose).tolist()
+        )
+        body.add_freejoint(name=f"{OBJECT}/free")
+        primitives = object_primitives(obj)
+        volumes = np.array([_volume(p) for p in primitives])
+        mass = obj.mass_kg if obj.mass_kg is not None else DEFAULT_DENSITY * volumes.sum()
+        for i, (primitive, volume) in enumerate(zip(primitives, volumes, strict=True)):
+            body.add_geom(
+                name=f"{OBJECT}/{i}",
+                type=getattr(mujoco.mjtGeom, f"mjGEOM_{primitive.kind.upper()}"),
+                size=[*primitive.size, 0.0, 0.0][:3],
+                pos=primitive.pose.translation.tolist(),
+                quat=quaternion_wxyz(primitive.pose).tolist(),
+                mass=float(mass * volume / volumes.sum()),
+                friction=[FRICTION, 0.005, 0.0001],
+                condim=4,
+                solref=list(SOLREF),
+                solimp=list(SOLIMP),
+                rgba=[0.85, 0.2, 0.2, 1.0],
+            )
+
+    def set_q(self, q: np.ndarray) -> None:
+        """Put the robot at Pinocchio configuration ``q``, at rest, with the servos aimed there."""
+        self.data.qpos[self.qpos_of] = np.asarray(q)[self.q_of]
+        self.data.qvel[:] = 0.0
+        self.aim(q)
+
+    def aim(self, q: np.ndarray) -> None:
+        """Aim every servo at the joint values of ``q`` (Pinocchio's order)."""
+        self.data.ctrl[: len(self.q_of)] = np.asarray(q)[self.q_of]
+
+    def object_pose(self) -> pin.SE3:
+        return pin.SE3(self.data.xmat[self.object_body].reshape(3, 3).copy(), self.data.xpos[self.object_body].copy())
+
+    def tool_pose(self) -> pin.SE3:
+        return pin.SE3(self.data.xmat[self.tool_body].reshape(3, 3).copy(), self.data.xpos[self.tool_body].copy())
+
+    def contacts(self) -> list[tuple[str, str, float]]:
+        """(owner, owner, distance) of every active contact (owners: links, ``object``, ``table``)."""
+        d = self.data
+        if not d.ncon:
+            return []
+        pairs = self.owner[d.contact.geom[: d.ncon]]
+        return [(a, b, float(dist)) for (a, b), dist in zip(pairs, d.contact.dist[: d.ncon], strict=True)]
+
+    def step(self, seconds: float) -> None:
+        self._mj.mj_step(self.model, self.data, nstep=max(1, round(seconds / TIMESTEP)))
+
+
+@dataclass(frozen=True)
+class Motion:
+    """One skill step as it is executed: the configurations (N, nq) at the times (N,) s, and
+    where a BRING or PLACE takes the object (m)."""
+
+    skill: Skill
+    times: np.ndarray
+    positions: np.ndarray
+    destination: np.ndarray | None = None
+
+
+def simulate(record: SkillRecord, robot, hand_map, obj, scene, *, frames=None) -> Simulation:
+    """Execute ``record`` (feasible, with trajectories) in physics; see the module docstring."""
+    if record.grasp is None or any(s.trajectory is None for s in record.skills):
+        return Simulation(False, "the record has no trajectory to execute (infeasible plan)", [], 0.0, [], [], 0.0)
+    motions = [
+        Motion(
+            s.skill,
+            np.asarray(s.trajectory.times, dtype=float),
+            np.asarray(s.trajectory.positions, dtype=float),
+            None if getattr(s, "destination_m", None) is None else np.asarray(s.destination_m, dtype=float),
+        )
+        for s in record.skills
+    ]
+    hand = record.grasp.grasp_hand
+    closed = dict(zip(hand.joint_names, hand.positions, strict=True))
+    efforts = {j: e for j, e in zip(hand.joint_names, hand.efforts or [], strict=False) if e > 0}
+    return simulate_motions(robot, hand_map, obj, scene, motions, closed, efforts, frames=frames)
+
+
+def simulate_motions(
+    robot, hand_map, obj, scene, motions: list[Motion], closed: dict, efforts: dict, *, frames=None
+) -> Simulation:
+    """Execute ``motions`` (GRASP first) with the hand commanded to ``closed`` (joint: rad or m)
+    from the grasp to the release, within ``efforts`` (joint: N or N m). ``frames``, a folder,
+    gets a PNG picture of the scene every 0.1 s."""
+    physics = PhysicsScene(robot, hand_map, obj, scene, efforts)
+    run = _Run(physics, motions, robot.with_hand(robot.home, closed))
+    if frames is None:
+        return run.execute()
+    with _Frames(physics, frames) as camera:
+        run.on_tick = camera.capture
+        return run.execute()
+
+
+def simulate_record(path, *, frames=None, warn=None) -> Simulation:
+    """Load the record at ``path`` with its robot (as :func:`lfo.skill.record.record_robot` finds it),
+    hand map, object and scene, and execute it; ``frames``, a folder, gets PNG pictures."""
+    from grasp_map.hand_map import hand_map_for
+    from lfo.skill.record import load_record, record_object, record_robot, record_scene
+
+    record = load_record(path)
+    robot = record_robot(record, path, warn)
+    if frames is not None:
+        from pathlib import Path
+
+        from lfo_base.errors import InputError
+
+        frames = Path(frames)
+        if frames.exists() and not frames.is_dir():
+            raise InputError(f"--frames {frames}: exists and is not a folder")
+        frames.mkdir(parents=True, exist_ok=True)
+    return simulate(record, robot, hand_map_for(robot), record_object(record), record_scene(record), frames=frames)
+
+
+class _Frames:
+    """PNG pictures of a physics scene, written as the simulation runs (every 0.1 s of it)."""
+
+    def __init__(self, physics: PhysicsScene, folder, size: int = 320):
+        self.physics, self.folder, self.size, self.count, self.next = physics, folder, size, 0, 0.0
+
+    def __enter__(self):
+        mj = self.physics._mj
+        self.physics.model.vis.global_.offwidth = max(self.physics.model.vis.global_.offwidth, self.size)
+        self.physics.model.vis.global_.offheight = max(self.physics.model.vis.global_.offheight, self.size)
+        self.renderer = mj.Renderer(self.physics.model, self.size, self.size)
+        self.camera = mj.MjvCamera()
+        self.camera.lookat[:] = [*(0.6 * self.physics.scene.pose.translation[:2]), self.physics.scene.table_height + 0.25]
+        self.camera.distance, self.camera.azimuth, self.camera.elevation = 1.6, -140.0, -22.0
+        return self
+
+    def capture(self) -> None:
+        import io
+
+        from PIL import Image
+
+        from lfo_base.atomic import write_atomic
+
+        if self.physics.data.time + 1e-9 < self.next:
+            return
+        self.next += 0.1
+        self.renderer.update_scene(self.physics.data, camera=self.camera)
+        buffer = io.BytesIO()
+        Image.fromarray(self.renderer.render()).save(buffer, format="PNG")
+        write_atomic(self.folder / f"frame_{self.count:05d}.png", buffer.getvalue(), backup=False)
+        self.count += 1
+
+    def __exit__(self, *exc) -> None:
+        self.renderer.close()
+
+
+class _Run:
+    """One execution: drives the servos along the motions and watches the object and the contacts."""
+
+    def __init__(self, physics: PhysicsScene, motions: list[Motion], closed: np.ndarray):
+        self.physics, self.motions, self.closed = physics, motions, closed
+        self.hand_index = physics.robot.hand_q
+        self.penetration, self.unexpected, self.deepest = 0.0, set(), ""
+        self.start = physics.scene.pose
+        self.quality: dict = {"contacts": 0, "links": [], "epsilon": 0.0}
+        self.on_tick = None  # called after every servo tick (the frames' camera)
+
+    def execute(self) -> Simulation:
+        p = self.physics
+        p.set_q(self.motions[0].positions[0])
+        p._mj.mj_forward(p.model, p.data)
+        self._watch(SETTLE)
+        outcomes, poses, reason = [], [], None
+        holding = False
+        for step in self.motions:
+            if reason is not None:
+                break
+            holding, outcome = self._play(step, holding)
+            outcomes.append(outcome)
+            poses.append(p.object_pose())
+            if not outcome.ok and reason is None:
+                reason = f"{step.skill.value}: {outcome.problem}"
+        if reason is None and self.penetration > PENETRATION:
+            reason = f"a contact went {self.penetration * 1e3:.1f} mm deep ({self.deepest})"
+        if reason is None and self.unexpected:
+            reason = f"unplanned contact: {sorted(self.unexpected)[0]}"
+        return Simulation(
+            reason is None,
+            reason,
+            outcomes,
+            self.penetration,
+            sorted(self.unexpected),
+            poses,
+            float(p.data.time),
+            self.quality,
+        )
+
+    def _play(self, step, holding: bool) -> tuple[bool, StepOutcome]:
+        """Run one step; returns (holding afterwards, outcome)."""
+        p = self.physics
+        times, positions = step.times, step.positions
+        change = _hand_change(positions, self.hand_index)  # when the hand closes (GRASP) or opens (RELEASE)
+        before = p.object_pose()
+        hand = self.hand_index
+        for t in np.arange(0.0, times[-1] + TICK, TICK):
+            target = np.array([np.interp(t, times, positions[:, i]) for i in range(positions.shape[1])])
+            if change is not None and step.skill is Skill.GRASP and t >= times[change - 1]:
+                ramp = min(1.0, (t - times[change - 1]) / DWELL)  # close at a finger's pace, not in one jump
+                target[hand] = positions[change - 1, hand] + ramp * (self.closed[hand] - positions[change - 1, hand])
+            elif holding and not (step.skill is Skill.RELEASE and change is not None and t >= times[change - 1]):
+                target[hand] = self.closed[hand]
+            p.aim(target)
+            self._watch(TICK)
+            if self.on_tick is not None:
+                self.on_tick()
+        return self._judge(step, before)
+
+    def _judge(self, step, before: pin.SE3) -> tuple[bool, StepOutcome]:
+        """(holding afterwards, the step's outcome), after the step's motion."""
+        p, kind = self.physics, step.skill
+        checks: dict[str, float | bool] = {}
+        problem = None
+        if kind is Skill.GRASP:
+            self._watch(0.2)
+            self.quality = grasp_quality(p)
+            checks["contact_links"] = len(self.quality["links"])
+            if not checks["contact_links"]:
+                problem = "the hand closed without touching the object"
+            return True, StepOutcome(kind.value, problem is None, checks, problem)
+        if kind is Skill.RELEASE:
+            self._watch(0.3)
+            still = {a for a, b, _ in p.contacts() if b == OBJECT} | {b for a, b, _ in p.contacts() if a == OBJECT}
+            checks["released"] = not (still & p.contact_links)
+            if not checks["released"]:
+                problem = "the hand went away with the object still in it"
+            return False, StepOutcome(kind.value, problem is None, checks, problem)
+        in_hand = p.tool_pose().actInv(p.object_pose())
+        self._watch(HOLD if kind is Skill.PICK else 0.2)
+        drift = float(np.linalg.norm(p.tool_pose().actInv(p.object_pose()).translation - in_hand.translation))
+        checks["moved_in_hand_m"] = round(drift, 4)
+        if kind is Skill.PICK:
+            rise = float(p.object_pose().translation[2] - self.start.translation[2])
+            checks["lifted_m"] = round(rise, 4)
+            if rise < LIFT:
+                problem = f"the object rose {rise * 1e3:.0f} mm, not {LIFT * 1e3:.0f}"
+        if problem is None and drift > DROP:
+            problem = f"the object slipped {drift * 1e3:.0f} mm in the hand"
+        if problem is None and kind in (Skill.BRING, Skill.PLACE):
+            goal = step.destination + (LIFT_OFFSET if kind is Skill.BRING else 0.0)
+            error = float(np.linalg.norm(p.object_pose().translation - goal))
+            checks["destination_error_m"] = round(error, 4)
+            if error > CARRY:
+                problem = f"the object ended {error * 1e3:.0f} mm from the destination"
+        return True, StepOutcome(kind.value, problem is None, checks, problem)
+
+    def _watch(self, seconds: float) -> None:
+        """Step the physics ``seconds``, noting the deepest penetration and the unplanned contacts."""
+        p = self.physics
+        for _ in range(max(1, round(seconds / TIMESTEP))):
+            p._mj.mj_step(p.model, p.data)
+            for a, b, dist in p.contacts():
+                if {a, b} <= {OBJECT, TABLE}:
+                    continue  # the object on the table (or dropped on it) is not the robot's doing
+                if -dist > self.penetration:
+                    self.penetration, self.deepest = -dist, f"{a} and {b} at {p.data.time:.2f} s"
+                pair = {a, b}
+                if OBJECT in pair and not (pair - {OBJECT}) <= p.contact_links | {TABLE}:
+                    self.unexpected.add(" and ".join(sorted(pair)))
+                elif TABLE in pair and OBJECT not in pair and dist < -0.001:
+                    self.unexpected.add(" and ".join(sorted(pair)))
+
+
+LIFT_OFFSET = np.array([0.0, 0.0, 0.10])  # a brought object is held this far above the destination
+
+
+def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
+    """The grasp as it is in the simulation now: how many contact points the hand's contact
+    links make with the object, which links, and the Ferrari-Canny epsilon, the radius of the
+    largest wrench ball inside the convex hull of the contact wrenches (unit normal forces,
+    friction cones of :data:`FRICTION` linearised with ``edges`` edges, torques over the
+    object's radius); 0 when the contacts cannot resist every wrench."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    d = physics.data
+    centre = d.xipos[physics.object_body]
+    radius = max(float(np.max(physics.model.geom_rbound[physics.model.geom_bodyid == physics.object_body])), 1e-3)
+    points, links, wrenches = 0, set(), []
+    for i in range(d.ncon):
+        contact = d.contact[i]
+        a, b = physics.owner[contact.geom1], physics.owner[contact.geom2]
+        link = b if a == OBJECT else a if b == OBJECT else None
+        if link not in physics.contact_links:
+            continue
+        points, frame = points + 1, contact.frame.reshape(3, 3)
+        links.add(link)
+        normal = frame[0] if a == OBJECT else -frame[0]  # the force the hand puts on the object
+        for k in range(edges):
+            angle = 2 * math.pi * k / edges
+            force = normal + FRICTION * (math.cos(angle) * frame[1] + math.sin(angle) * frame[2])
+            force /= np.linalg.norm(force)
+            wrenches.append(np.concatenate([force, np.cross(contact.pos - centre, force) / radius]))
+    epsilon = 0.0
+    if len(wrenches) > 6:
+        try:
+            hull = ConvexHull(np.asarray(wrenches))
+            offsets = hull.equations[:, -1]  # facets n.x + offset <= 0 inside: the origin's distance is -offset
+            epsilon = max(0.0, float(np.min(-offsets)))
+        except QhullError:  # flat (all contacts in one plane): cannot resist every wrench
+            epsilon = 0.0
+    return {"contacts": points, "links": sorted(links), "epsilon": round(epsilon, 4)}
+
+
+def _hand_change(positions: np.ndarray, hand: np.ndarray) -> int | None:
+    """Index of the first sample reached by moving the hand alone (closing or opening), or None."""
+    arm = np.ones(positions.shape[1], dtype=bool)
+    arm[hand] = False
+    for k in range(1, len(positions)):
+        delta = np.abs(positions[k] - positions[k - 1])
+        if delta[hand].max(initial=0.0) > 1e-9 and delta[arm].max(initial=0.0) <= 1e-12:
+            return k
+    return None
+
+
+def _body(spec, link: str, prefix: str) -> str | None:
+    for name in (link, prefix + link):
+        if spec.body(name) is not None:
+            return name
+    return None
+
+
+def _joint(spec, name: str, prefix: str) -> str:
+    return name if spec.joint(name) is not None else prefix + name
+
+
+def _owners(model, prefix: str, mujoco) -> np.ndarray:
+    """The owner (link without the hand prefix, ``object`` or ``table``) of every geom."""
+    owners = []
+    for g in range(model.ngeom):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+        if name == TABLE or name.startswith(OBJECT + "/"):
+            owners.append(TABLE if name == TABLE else OBJECT)
+            continue
+        body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.geom_bodyid[g])) or ""
+        owners.append(body[len(prefix) :] if prefix and body.startswith(prefix) else body)
+    return np.array(owners, dtype=object)
+
+
+def _volume(primitive) -> float:
+    s = primitive.size
+    if primitive.kind == "sphere":
+        return 4.0 / 3.0 * math.pi * s[0] ** 3
+    if primitive.kind == "cylinder":
+        return math.pi * s[0] ** 2 * 2 * s[1]
+    if primitive.kind == "capsule":
+        return math.pi * s[0] ** 2 * 2 * s[1] + 4.0 / 3.0 * math.pi * s[0] ** 3
+    if primitive.kind == "ellipsoid":
+        return 4.0 / 3.0 * math.pi * s[0] * s[1] * s[2]
+    return 8.0 * s[0] * s[1] * s[2]

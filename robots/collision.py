@@ -1,0 +1,192 @@
+"""Collision and clearance of a robot among obstacles, on MuJoCo's collision pipeline.
+
+The robot is its URDF collision geometry (meshes as MuJoCo's convex hulls, which are a
+little larger than the links; primitives as they are). Obstacles are primitives: static
+ones (a table) and movable ones (the object, which rides with the hand once grasped),
+posed per query. Every pair closer than ``margin`` is reported with its signed distance
+(negative: the shapes overlap by that much): self-collision between links that are not
+parent and child and not in the robot's disabled pairs (its SRDF's and the robot file's
+``disabled_collisions``), robot against obstacles, never obstacle against obstacle.
+
+MuJoCo was chosen over Pinocchio's GeometryModel with coal by measurement on this machine
+(Panda, 200 random configurations): MuJoCo's ``mj_collision`` with a 2 cm margin gives
+every pair's distance in about 33 us a configuration; coal's ``computeDistances`` over the
+44 SRDF-filtered pairs of the URDF meshes takes 2.8 ms (its boolean check 55 us). It is
+also the engine the physics check runs in, so a plan is checked on the shapes it is
+executed with.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from lfo_base.mj import import_mujoco
+from lfo_base.poses import quaternion_wxyz
+
+ROBOT, STATIC, MOVABLE = 1, 2, 4  # contype bits: links collide with links and obstacles, obstacles not with each other
+MARGIN = 0.02  # m: pairs closer than this are reported with their distance
+
+
+@dataclass(frozen=True)
+class Primitive:
+    """A MuJoCo primitive (``box``, ``sphere``, ``cylinder``, ``capsule``, ``ellipsoid``) in its
+    obstacle's frame: MuJoCo's ``size`` (half sizes, radius, half length; m) and pose."""
+
+    kind: str
+    size: tuple[float, ...]
+    pose: pin.SE3
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """Primitives that move together; ``pose`` is the obstacle frame in the robot base frame."""
+
+    name: str
+    primitives: tuple[Primitive, ...]
+    pose: pin.SE3
+    movable: bool = False
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Two things (links or obstacles) closer than the margin; ``distance`` in m, negative when they overlap."""
+
+    first: str
+    second: str
+    distance: float
+
+    def __str__(self) -> str:
+        return f"{self.first} and {self.second} {'overlap' if self.distance < 0 else 'are'} {abs(self.distance) * 1e3:.1f} mm"
+
+
+@dataclass(frozen=True)
+class Clearance:
+    """The result of one check: the smallest signed distance over the checked pairs (m, at most
+    the margin) and every pair closer than the margin, nearest first."""
+
+    distance: float
+    contacts: tuple[Contact, ...]
+
+    def below(self, limit: float = 0.0) -> tuple[Contact, ...]:
+        """The pairs closer than ``limit`` (m); with the default, those that overlap."""
+        return tuple(c for c in self.contacts if c.distance < limit)
+
+    def describe(self, limit: float = 0.0) -> str:
+        """One line for people: the pairs closer than ``limit``, nearest first."""
+        hits = self.below(limit)
+        return "; ".join(str(c) for c in hits[:3]) + (f" (+{len(hits) - 3} more)" if len(hits) > 3 else "")
+
+
+class CollisionWorld:
+    """A robot among obstacles, ready for repeated checks at configurations ``q`` (Pinocchio's)."""
+
+    def __init__(self, robot, obstacles: Iterable[Obstacle] = (), *, margin: float = MARGIN):
+        from robots.model import joint_addresses, robot_spec
+
+        mujoco = import_mujoco()
+        spec, prefix = robot_spec(robot.spec, geometry=True)
+        for geom in spec.geoms:
+            geom.contype, geom.conaffinity, geom.margin = ROBOT, ROBOT, margin
+        for first, second in robot.spec.disabled_collisions:
+            if spec.body(_in_model(first, spec, prefix)) and spec.body(_in_model(second, spec, prefix)):
+                spec.add_exclude(bodyname1=_in_model(first, spec, prefix), bodyname2=_in_model(second, spec, prefix))
+        self.obstacles = {o.name: o for o in obstacles}
+        for obstacle in self.obstacles.values():
+            _add_obstacle(spec, obstacle, margin, mujoco)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self.robot, self.margin, self._mj = robot, margin, mujoco
+        addresses = joint_addresses(self.model, robot.spec, prefix)
+        names = robot.model.names
+        self._qpos_of = np.array([addresses[names[j]] for j in range(1, robot.model.njoints)])
+        self._q_of = np.array([robot.model.idx_qs[j] for j in range(1, robot.model.njoints)])
+        self._owners, self._owner_of_geom = _owners(self.model, prefix, mujoco)
+        self._mocap = {
+            name: int(self.model.body_mocapid[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, f"obstacle/{name}")])
+            for name, o in self.obstacles.items()
+            if o.movable
+        }
+        for name, o in self.obstacles.items():
+            if o.movable:
+                self.move(name, o.pose)
+
+    @property
+    def links(self) -> list[str]:
+        """The robot's links that have collision geometry."""
+        return [n for n in self._owners if n not in self.obstacles]
+
+    def move(self, name: str, pose: pin.SE3) -> None:
+        """Put the movable obstacle ``name`` at ``pose`` (robot base frame) for the next checks."""
+        i = self._mocap[name]
+        self.data.mocap_pos[i] = pose.translation
+        self.data.mocap_quat[i] = quaternion_wxyz(pose)
+
+    def check(self, q: np.ndarray, *, ignore: Iterable[tuple[str, str]] = ()) -> Clearance:
+        """The clearance at ``q``; ``ignore`` lists (link or obstacle, link or obstacle) pairs
+        allowed to touch (the fingers and the held object, say)."""
+        mj, m, d = self._mj, self.model, self.data
+        d.qpos[self._qpos_of] = np.asarray(q)[self._q_of]
+        mj.mj_kinematics(m, d)
+        mj.mj_collision(m, d)
+        skip = {frozenset(p) for p in ignore}
+        closest: dict[frozenset, Contact] = {}
+        if d.ncon:
+            pairs = self._owner_of_geom[d.contact.geom[: d.ncon]]
+            for (a, b), dist in zip(pairs, d.contact.dist[: d.ncon], strict=True):
+                if a == b:
+                    continue
+                key = frozenset((self._owners[a], self._owners[b]))
+                if key in skip or (key in closest and closest[key].distance <= dist):
+                    continue
+                first, second = sorted(key) if len(key) == 2 else (self._owners[a],) * 2
+                closest[key] = Contact(first, second, float(dist))
+        contacts = tuple(sorted(closest.values(), key=lambda c: c.distance))
+        return Clearance(min([self.margin, *(c.distance for c in contacts)]), contacts)
+
+
+def _in_model(link: str, spec, prefix: str) -> str:
+    """The MuJoCo body name of a link: an attached hand's links carry the hand prefix."""
+    return link if spec.body(link) is not None or not prefix else prefix + link
+
+
+def _add_obstacle(spec, obstacle: Obstacle, margin: float, mujoco) -> None:
+    if obstacle.movable:
+        body = spec.worldbody.add_body(name=f"obstacle/{obstacle.name}", mocap=True)
+        frame = pin.SE3.Identity()
+        kind = MOVABLE
+    else:
+        body, frame, kind = spec.worldbody, obstacle.pose, STATIC
+    for i, primitive in enumerate(obstacle.primitives):
+        pose = frame * primitive.pose
+        body.add_geom(
+            name=f"obstacle/{obstacle.name}/{i}",
+            type=getattr(mujoco.mjtGeom, f"mjGEOM_{primitive.kind.upper()}"),
+            size=[*primitive.size, 0.0, 0.0][:3],
+            pos=pose.translation.tolist(),
+            quat=quaternion_wxyz(pose).tolist(),
+            contype=kind,
+            conaffinity=ROBOT,
+            margin=margin,
+        )
+
+
+def _owners(model, prefix: str, mujoco) -> tuple[list[str], np.ndarray]:
+    """(names, owner index per geom): the link (body, without the hand prefix) or obstacle of every geom."""
+    names: list[str] = []
+    owner = np.zeros(model.ngeom, dtype=int)
+    for g in range(model.ngeom):
+        geom = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+        if geom.startswith("obstacle/"):
+            name = geom.split("/")[1]
+        else:
+            body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.geom_bodyid[g])) or ""
+            name = re.sub(f"^{re.escape(prefix)}", "", body) if prefix else body
+        if name not in names:
+            names.append(name)
+        owner[g] = names.index(name)
+    return names, owner

@@ -23,7 +23,12 @@ def poses_between(start: pin.SE3, end: pin.SE3) -> list[pin.SE3]:
     twist = pin.log6(start.actInv(end))
     distance = float(np.linalg.norm(end.translation - start.translation))
     n = max(1, math.ceil(max(distance / STEP, float(np.linalg.norm(twist.angular)) / TURN)))
-    return [start * pin.exp6(twist * (i / n)) for i in range(1, n + 1)]
+    while True:  # a turning screw motion curves, so its steps may be longer than the chord's share
+        poses = [start * pin.exp6(twist * (i / n)) for i in range(1, n + 1)]
+        longest = max(float(np.linalg.norm(b.translation - a.translation)) for a, b in zip([start, *poses], poses, strict=False))
+        if longest <= STEP:
+            return poses
+        n = math.ceil(n * longest / STEP) + 1
 
 
 def joints_between(start: np.ndarray, end: np.ndarray) -> list[np.ndarray]:

@@ -1,0 +1,92 @@
+"""Executing records in MuJoCo physics: a Panda lifts, places and lets go; failures say why;
+and what the planner calls feasible is collision-free when checked again from the record."""
+
+import json
+
+import numpy as np
+import pytest
+
+from grasp_map.hand_map import hand_map_for
+from lfo.affordance import AffordanceDB
+from lfo.skill.record import Skill, record_object, record_scene, save_record
+from lfo.skill.scene import default_scene
+from lfo.skill.simulate import LIFT, simulate
+from lfo.skill.teach import Teacher
+from lfo.skill.world import SkillWorld
+from robots.model import load_robot
+
+from conftest import run_lfo
+
+
+@pytest.fixture(scope="module")
+def teacher():
+    return Teacher(AffordanceDB.shipped())
+
+
+def test_a_panda_pick_lifts_holds_and_lets_go(teacher):
+    record = teacher.teach(None, "Pick up the apple", "panda", default_scene(), grasp_type="power_sphere").record
+    assert record.feasible and record.verification.physics.success and record.verification.collision_free
+    robot = load_robot("panda")
+    result = simulate(record, robot, hand_map_for(robot), record_object(record), record_scene(record))
+    assert result.success, result.reason
+    pick = next(s for s in result.steps if s.skill == "PICK")
+    assert pick.checks["lifted_m"] >= LIFT and pick.checks["moved_in_hand_m"] < 0.01
+    assert result.grasp_quality["contacts"] >= 2 and set(result.grasp_quality["links"]) == {
+        "panda_leftfinger",
+        "panda_rightfinger",
+    }
+    assert result.max_penetration_m < 0.005 and not result.unexpected_contacts
+    # the same record gives the same execution
+    again = simulate(record, robot, hand_map_for(robot), record_object(record), record_scene(record))
+    assert again.to_dict() == result.to_dict()
+
+
+def test_a_place_ends_at_the_destination(teacher):
+    record = teacher.teach(None, "Put the apple on the plate", "panda", default_scene(), grasp_type="power_sphere").record
+    assert record.feasible, record.rejected_candidates[0].reason
+    place = next(s for s in record.verification.physics.steps if s.skill is Skill.PLACE)
+    assert place.ok and place.checks["destination_error_m"] <= 0.02
+
+
+def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):
+    record = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger").record
+    assert not record.feasible
+    assert all(c.reason.startswith("in physics, PICK: the object rose") for c in record.rejected_candidates[:4])
+    kinematic = teacher.teach(
+        None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger", physics=False
+    ).record
+    assert kinematic.feasible and kinematic.verification.physics is None
+
+
+def test_feasible_plans_are_collision_free_sample_by_sample_when_checked_again(teacher):
+    """The record's own trajectories, checked with a fresh collision world as an outside tool would:
+    no penetration of the table or of the robot itself, nothing but the contact links on the object."""
+    robot = load_robot("panda")
+    hand_map = hand_map_for(robot)
+    for key, grasp in [("apple", "power_sphere"), ("banana", "medium_wrap"), ("chip_can", "sphere_4_finger")]:
+        name = key.replace("_", " ")
+        record = teacher.teach(None, f"Pick up the {name}", "panda", default_scene(), grasp_type=grasp).record
+        assert record.feasible, (key, record.rejected_candidates[0].reason)
+        world = SkillWorld(robot, hand_map, record_object(record), record_scene(record))
+        approach = record.grasp.trajectory.positions
+        for q in approach[:-2]:  # the open hand on its way: nothing may touch anything
+            clearance = world.free(np.asarray(q))
+            assert clearance.distance >= 0, (key, clearance.describe())
+        at_grasp = world.touching(np.asarray(approach[-2]))  # the open hand arrived: its contact links may touch
+        assert at_grasp.distance >= 0, (key, at_grasp.describe())
+
+
+def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
+    record = teacher.teach(None, "Pick up the apple", "panda", default_scene(), grasp_type="power_sphere").record
+    path = save_record(record, tmp_path / "apple.yaml")
+    r = run_lfo("simulate", str(path), "--json", "-o", str(tmp_path / "result.json"), "--frames", str(tmp_path / "f"))
+    assert r.returncode == 0, r.stderr
+    result = json.loads(r.stdout)
+    assert result["success"] and json.loads((tmp_path / "result.json").read_text()) == result
+    assert len(list((tmp_path / "f").glob("frame_*.png"))) >= 50
+    failed = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger").record
+    path = save_record(failed, tmp_path / "failed.yaml")
+    r = run_lfo("simulate", str(path))
+    assert r.returncode == 6 and "FAILED: the record has no trajectory to execute" in r.stdout
+    r = run_lfo("simulate", str(tmp_path / "missing.yaml"))
+    assert r.returncode == 3 and "file does not exist" in r.stderr

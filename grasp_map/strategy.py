@@ -28,9 +28,10 @@ from grasp_map.catalog import Grip, ObjectSpec
 from grasp_map.grip_pose import hand_grip_axes, object_in_hand
 from grasp_map.grips import grip_preferences
 from grasp_map.hand_map import GraspPosture, HandFrameSpec
-from lfo_base.poses import yaw
+from lfo_base.poses import rotation_about, yaw
 
 STANDOFF = 0.15  # m, as the LfO tools use
+TILTS = (0.0, 25.0, 50.0)  # deg: side grips are also tried with the approach tilted down by these
 CLEARANCE = 0.005  # m: the open hand must be this much wider than the object to slide over it
 ROUND_SHAPES = ("cylinder", "sphere", "ellipsoid", "bowl", "disk")
 
@@ -49,10 +50,58 @@ class GraspCandidate:
     span: float  # object size between the hand's opposing parts (m)
     score: float
     rejected: str | None = field(default=None)
+    tilt_deg: float = 0.0  # the approach tilted down from the horizontal about the grip's span direction
 
     @property
     def label(self) -> str:
-        return f"{self.grip} yaw {self.yaw_deg:.0f} deg" + (" flipped" if self.flipped else "")
+        tilt = f" tilted {self.tilt_deg:.0f} deg" if self.tilt_deg else ""
+        return f"{self.grip} yaw {self.yaw_deg:.0f} deg" + (" flipped" if self.flipped else "") + tilt
+
+
+def _placed_grip(grip: Grip, yaw_deg: float, flipped: bool, tilt_deg: float) -> Grip:
+    """The grip turned ``yaw_deg`` about the upright axis, its axis reversed when ``flipped`` (the
+    hand turned half a turn about the approach), its approach tilted ``tilt_deg`` down about
+    the span direction (the jaws still close across the same span)."""
+    axis, approach = np.asarray(grip.axis), np.asarray(grip.approach)
+    if tilt_deg:
+        span_direction = np.cross(axis, approach)
+        down = rotation_about(span_direction, math.radians(tilt_deg))
+        if (down @ approach)[2] > approach[2]:
+            down = down.T
+        axis, approach = down @ axis, down @ approach
+    turn = yaw(math.radians(yaw_deg))
+    return grip.model_copy(
+        update={
+            "center": tuple(turn @ np.asarray(grip.center)),
+            "axis": tuple(turn @ axis * (-1 if flipped else 1)),
+            "approach": tuple(turn @ approach),
+        }
+    )
+
+
+def _candidate(grip, obj_pose, frame, grasp, toward, standoff, table_height, order) -> GraspCandidate:
+    """The hand pose for one placed grip, ranked: from the robot's side first, then from above,
+    thumb side up for side grasps, tilted after level; rejected with the reason where it cannot work."""
+    pose, approach = hand_pose_for(grip, obj_pose, frame, grasp)
+    horizontal = approach[:2] / (np.linalg.norm(approach[:2]) or 1.0)
+    across_world = pose.rotation @ hand_grip_axes(frame.axes(), grasp)[0]
+    level = abs(float(np.asarray(grip.approach)[2]))
+    score = float(
+        horizontal @ toward * np.linalg.norm(approach[:2]) - 0.3 * approach[2] + 0.1 * across_world[2] - 2.0 * order
+    )
+    score -= 0.8 * level if level > 1e-9 and level < 0.99 else 0.0  # a tilted side grip after the level one
+    reason = None
+    if approach[2] > 0.5:  # the hand would come up through the table
+        reason = "approach from below the object's support"
+    elif grip.span > frame.max_aperture - CLEARANCE:
+        reason = (
+            f"object span {grip.span:.3f} m does not fit the hand's aperture {frame.max_aperture:.3f} m "
+            f"with {CLEARANCE * 1e3:.0f} mm to spare"
+        )
+    pregrasp = pin.SE3(pose.rotation, pose.translation - standoff * approach)
+    if reason is None and table_height is not None and min(pose.translation[2], pregrasp.translation[2]) < table_height:
+        reason = "the hand frame would go below the table"
+    return GraspCandidate(0, grip.kind, 0.0, False, pose, pregrasp, approach, grip.span, score, reason)
 
 
 def _turns(obj: ObjectSpec, grip: str):
@@ -87,47 +136,14 @@ def grasp_candidates(
     toward = obj_pose.translation[:2] - np.asarray(base_position, dtype=float)[:2]
     toward = toward / (np.linalg.norm(toward) or 1.0)
     prefs = [k for k in grip_preferences().get(grasp.grasp_type, ()) if k in obj.grips]
-    axes = frame.axes()
     out = []
     for order, kind in enumerate(prefs):
         base_grip = obj.grips[kind]
         for yaw_deg in _turns(obj, kind):
-            turn = yaw(math.radians(yaw_deg))
             for flipped in (False, True):
-                axis = turn @ np.asarray(base_grip.axis) * (-1 if flipped else 1)
-                grip = base_grip.model_copy(
-                    update={
-                        "center": tuple(turn @ np.asarray(base_grip.center)),
-                        "axis": tuple(axis),
-                        "approach": tuple(turn @ np.asarray(base_grip.approach)),
-                    }
-                )
-                pose, approach = hand_pose_for(grip, obj_pose, frame, grasp)
-                horizontal = approach[:2] / (np.linalg.norm(approach[:2]) or 1.0)
-                # From the robot's side first, then from above; thumb side up for side grasps.
-                across_world = pose.rotation @ hand_grip_axes(axes, grasp)[0]
-                score = float(
-                    horizontal @ toward * np.linalg.norm(approach[:2])
-                    - 0.3 * approach[2]
-                    + 0.1 * across_world[2]
-                    - 2.0 * order
-                )
-                reason = None
-                if approach[2] > 0.5:  # the hand would come up through the table
-                    reason = "approach from below the object's support"
-                elif grip.span > frame.max_aperture - CLEARANCE:
-                    reason = (
-                        f"object span {grip.span:.3f} m does not fit the hand's aperture {frame.max_aperture:.3f} m "
-                        f"with {CLEARANCE * 1e3:.0f} mm to spare"
-                    )
-                pregrasp = pin.SE3(pose.rotation, pose.translation - standoff * approach)
-                lowest = min(pose.translation[2], pregrasp.translation[2])
-                if reason is None and table_height is not None and lowest < table_height:
-                    reason = "the hand frame would go below the table"
-                out.append(
-                    GraspCandidate(
-                        0, kind, float(yaw_deg), flipped, pose, pregrasp, approach, grip.span, score, reason
-                    )
-                )
+                for tilt in TILTS if abs(base_grip.approach[2]) < 0.3 else (0.0,):
+                    grip = _placed_grip(base_grip, yaw_deg, flipped, tilt)
+                    candidate = _candidate(grip, obj_pose, frame, grasp, toward, standoff, table_height, order)
+                    out.append(replace(candidate, yaw_deg=float(yaw_deg), flipped=flipped, tilt_deg=tilt))
     out.sort(key=lambda c: (c.rejected is not None, -c.score))
     return [replace(c, rank=i) for i, c in enumerate(out)]

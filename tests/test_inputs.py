@@ -46,7 +46,7 @@ ROWS = _rows()
 def test_the_table_is_complete():
     ids = [r["id"] for r in ROWS]
     assert len(ids) > 100 and len(set(ids)) == len(ids)
-    assert all(r["exit"] in ("2", "3", "4") for r in ROWS)
+    assert all(r["exit"] in ("2", "3", "4", "6") for r in ROWS)
 
 
 # -- the files the rows name --------------------------------------------------------------------
@@ -72,7 +72,7 @@ def _shipped_yaml(package: str, name: str):
 def files(tmp_path_factory):
     from lfo.affordance import AffordanceDB
     from lfo.skill.record import save_record
-    from lfo.skill.scene import default_scene
+    from lfo.skill.scene import default_scene, scene_from_pose
     from lfo.skill.teach import Teacher
 
     tmp = tmp_path_factory.mktemp("inputs")
@@ -169,6 +169,10 @@ def files(tmp_path_factory):
     text = f["RECORD.yaml"].read_text()
     f["TRUNCATEDRECORD.yaml"] = tmp / "truncatedrecord.yaml"
     f["TRUNCATEDRECORD.yaml"].write_text(text[: text.index("\nobject:") + 1])  # cut short at a line
+    infeasible = Teacher(AffordanceDB.shipped()).teach(
+        str(image), "Pick up the mug", "panda", scene_from_pose("2 0 0"), grasp_type="large_diameter", physics=False
+    )
+    f["INFEASIBLERECORD.yaml"] = save_record(infeasible.record, tmp / "infeasiblerecord.yaml")
     bad = record.to_data()
     bad["robot"]["name"] = 5
     f["BADRECORD.yaml"] = _write_yaml(tmp / "badrecord.yaml", bad)

@@ -23,8 +23,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="lfo",
         description="Turn robot-teaching demonstrations (first-person grasp image + verbal instruction) "
         "into robot grasp skills.",
-        epilog="Exit codes: 0 ok, 2 bad input or usage, 3 not found, 4 IK target not reached, "
-        "5 no offscreen OpenGL. "
+        epilog="Exit codes: 0 ok, 2 bad input or usage, 3 not found, 4 IK target or grasp not reached, "
+        "5 no offscreen OpenGL, 6 a simulated execution failed. "
         "Add --json to a command for machine output.",
     )
     parser.add_argument("--version", action="version", version=f"lfo {__version__}")

@@ -387,6 +387,11 @@ def run_render(args) -> int:
 def run_check_map(args) -> int:
     import json
 
+    if args.output:
+        from lfo_base.gl import select_backend
+
+        select_backend()  # the contact sheet is drawn after planning has imported MuJoCo
+
     from grasp_map.catalog import default_catalog
     from grasp_map.hand_map import hand_map_for
     from lfo.affordance import resolve_db
@@ -499,11 +504,17 @@ def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) 
                     robot, catalog[row["object"]], scene.pose, scene.table_height, size
                 )
             renderer = renderers[row["object"]]
-            q = plan.steps[0].waypoints[-1].q if plan.feasible else robot.home
-            image = Image.fromarray(renderer.render(np.asarray(q)))
+            failed = next((r for r in plan.rejected if "q" in r), None)
+            q, hits = (plan.steps[0].waypoints[-1].q, ()) if plan.feasible else (robot.home, ())
+            if not plan.feasible and failed is not None:
+                q, hits = failed["q"], tuple(failed["links"])  # where the best candidate failed, in red
+            image = Image.fromarray(renderer.render(np.asarray(q), highlight=hits))
             draw = ImageDraw.Draw(image)
             draw.text((4, 4), f"{row['object']}", fill=(255, 255, 255))
             draw.text((4, 16), f"{row['grasp_type']}", fill=(255, 255, 255) if row["feasible"] else (255, 90, 90))
+            lifted = "lifted" if row["lifted_m"] is not None and row["feasible"] else "not lifted"
+            outcome = f"{lifted} {row['lifted_m'] * 1e3:.0f} mm" if row["lifted_m"] is not None else row["reason"] or ""
+            draw.text((4, size - 14), outcome[:28], fill=(255, 255, 255) if row["feasible"] else (255, 90, 90))
             cells.append(image)
     finally:
         for renderer in renderers.values():

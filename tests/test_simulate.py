@@ -41,6 +41,18 @@ def test_a_panda_pick_lifts_holds_and_lets_go(teacher):
     assert again.to_dict() == result.to_dict()
 
 
+def test_the_allegro_hand_lifts_a_pear_with_its_finger_pads_and_thumb(teacher):
+    record = teacher.teach(None, "Pick up the pear", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger").record
+    assert record.feasible, record.rejected_candidates[0].reason
+    physics = record.verification.physics
+    pick = next(s for s in physics.steps if s.skill is Skill.PICK)
+    assert pick.checks["lifted_m"] >= LIFT
+    links = set(physics.grasp_quality.links)
+    distal = [{f"link_{n}.0", f"link_{n}.0_tip"} for n in (3, 7, 11)]  # the fingers' last phalanges
+    assert "link_15.0_tip" in links and sum(bool(links & d) for d in distal) >= 2
+    assert physics.grasp_quality.epsilon > 0, physics.grasp_quality
+
+
 def test_a_place_ends_at_the_destination(teacher):
     record = teacher.teach(None, "Put the apple on the plate", "panda", default_scene(), grasp_type="power_sphere").record
     assert record.feasible, record.rejected_candidates[0].reason
@@ -49,11 +61,12 @@ def test_a_place_ends_at_the_destination(teacher):
 
 
 def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):
-    record = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger").record
+    """The Allegro's palm grasp leaves the fingers short of a 7 cm apple: only physics sees it."""
+    record = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="power_sphere").record
     assert not record.feasible
-    assert all(c.reason.startswith("in physics, PICK: the object rose") for c in record.rejected_candidates[:4])
+    assert all(c.reason == "in physics, GRASP: the hand closed without touching the object" for c in record.rejected_candidates[:4])
     kinematic = teacher.teach(
-        None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger", physics=False
+        None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="power_sphere", physics=False
     ).record
     assert kinematic.feasible and kinematic.verification.physics is None
 
@@ -84,7 +97,7 @@ def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
     result = json.loads(r.stdout)
     assert result["success"] and json.loads((tmp_path / "result.json").read_text()) == result
     assert len(list((tmp_path / "f").glob("frame_*.png"))) >= 50
-    failed = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="sphere_4_finger").record
+    failed = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="power_sphere").record
     path = save_record(failed, tmp_path / "failed.yaml")
     r = run_lfo("simulate", str(path))
     assert r.returncode == 6 and "FAILED: the record has no trajectory to execute" in r.stdout

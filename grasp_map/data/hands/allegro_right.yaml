@@ -10,12 +10,15 @@ joints: [joint_0.0, joint_1.0, joint_2.0, joint_3.0, joint_4.0, joint_5.0, joint
 tips: {index: link_3.0_tip, middle: link_7.0_tip, ring: link_11.0_tip, thumb: link_15.0_tip}
 # The hand frame: palm_link. The palm surface centre is at (0.011, 0, -0.0475) in palm_link;
 # x points out of the palm, z toward the fingertips, y toward the thumb side.
-# The pads point (where a pinch holds the object) is in front of the fingertips' closing arc.
+# The pads point (where a pinch holds the object) is where the opposed thumb's tip (joint_12.0
+# 1.23, 13.0 0.1, 14.0 0.53, 15.0 1.2, the sphere grasps' thumb) meets the fingers' closing arc.
 frame: {link: palm_link, palm: [0.011, 0.0, -0.0475], normal: [1, 0, 0], fingers: [0, 0, 1], across: [0, 1, 0],
-        pads: [0.06, 0.02, 0.09], max_aperture: 0.12}
+        pads: [0.085, 0.035, 0.04], max_aperture: 0.12}
 # The links that may touch the object once it is grasped (everything else must keep clear).
 contact_links: [palm_link, link_0.0, link_1.0, link_2.0, link_3.0, link_4.0, link_5.0, link_6.0, link_7.0, link_8.0, link_9.0, link_10.0, link_11.0, link_12.0, link_13.0, link_14.0, link_15.0, link_3.0_tip, link_7.0_tip, link_11.0_tip, link_15.0_tip]
 rest: {joint_12.0: 0.6}
+# Efforts: every flexing joint at 0.7 N m, the joint torque Wonik publishes for the hand (the
+# URDF's effort 15 is no real limit); the physics check clamps its finger servos to these.
 variation: 0.0
 grasps:
   large_diameter:
@@ -27,7 +30,7 @@ grasps:
     grasp_wide: {joint_1.0: 0.5, joint_2.0: 0.6, joint_3.0: 0.5, joint_5.0: 0.5, joint_6.0: 0.6, joint_7.0: 0.5,
                  joint_9.0: 0.5, joint_10.0: 0.6, joint_11.0: 0.5, joint_12.0: 1.2, joint_13.0: 0.2, joint_14.0: 0.4, joint_15.0: 0.4}
     pregrasp: {joint_12.0: 1.0}
-    efforts: {joint_1.0: 0.3, joint_2.0: 0.3, joint_5.0: 0.3, joint_6.0: 0.3, joint_9.0: 0.3, joint_10.0: 0.3, joint_14.0: 0.3, joint_15.0: 0.3}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingers wrap where a human uses four"
   small_diameter:
     contact: palm
@@ -38,7 +41,7 @@ grasps:
     grasp_wide: {joint_1.0: 1.1, joint_2.0: 1.2, joint_3.0: 1.0, joint_5.0: 1.1, joint_6.0: 1.2, joint_7.0: 1.0,
                  joint_9.0: 1.1, joint_10.0: 1.2, joint_11.0: 1.0, joint_13.0: 0.6}
     pregrasp: {joint_12.0: 1.0}
-    efforts: {joint_1.0: 0.4, joint_2.0: 0.4, joint_5.0: 0.4, joint_6.0: 0.4, joint_9.0: 0.4, joint_10.0: 0.4, joint_14.0: 0.4, joint_15.0: 0.4}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingers wrap where a human uses four"
   medium_wrap:
     contact: palm
@@ -49,7 +52,7 @@ grasps:
     grasp_wide: {joint_1.0: 0.9, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.9, joint_6.0: 0.9, joint_7.0: 0.7,
                  joint_9.0: 0.9, joint_10.0: 0.9, joint_11.0: 0.7, joint_13.0: 0.4}
     pregrasp: {joint_12.0: 1.0}
-    efforts: {joint_1.0: 0.35, joint_2.0: 0.35, joint_5.0: 0.35, joint_6.0: 0.35, joint_9.0: 0.35, joint_10.0: 0.35, joint_14.0: 0.35, joint_15.0: 0.35}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingers wrap where a human uses four"
   adducted_thumb:
     contact: palm
@@ -59,7 +62,7 @@ grasps:
             joint_9.0: 1.3, joint_10.0: 1.4, joint_11.0: 1.1, joint_12.0: 0.3, joint_13.0: 0.0, joint_14.0: 0.2, joint_15.0: 0.2}
     grasp_wide: {joint_1.0: 1.0, joint_2.0: 1.1, joint_3.0: 0.9, joint_5.0: 1.0, joint_6.0: 1.1, joint_7.0: 0.9,
                  joint_9.0: 1.0, joint_10.0: 1.1, joint_11.0: 0.9}
-    efforts: {joint_1.0: 0.35, joint_2.0: 0.35, joint_5.0: 0.35, joint_6.0: 0.35, joint_9.0: 0.35, joint_10.0: 0.35}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingers hook where a human uses four; the thumb rests unopposed beside the index"
   prismatic_4_finger:
     contact: pads
@@ -69,7 +72,7 @@ grasps:
     grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
             joint_9.0: 0.9, joint_10.0: 0.3, joint_11.0: 0.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
     grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_9.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
-    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_9.0: 0.25, joint_14.0: 0.25, joint_15.0: 0.25}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three finger pads oppose the thumb where a human uses four"
   prismatic_3_finger:
     contact: pads
@@ -79,7 +82,7 @@ grasps:
     grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
             joint_9.0: 0.9, joint_10.0: 0.3, joint_11.0: 0.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
     grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_9.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
-    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_9.0: 0.25, joint_14.0: 0.25, joint_15.0: 0.25}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
   prismatic_2_finger:
     contact: pads
     object_approach: fingers
@@ -88,7 +91,7 @@ grasps:
     grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
             joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
     grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
-    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_14.0: 0.25, joint_15.0: 0.25}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
   power_disk:
     contact: palm
     fingers: [thumb, index, middle, ring]
@@ -96,7 +99,7 @@ grasps:
     grasp: {joint_0.0: 0.3, joint_1.0: 0.8, joint_2.0: 0.9, joint_3.0: 0.6, joint_5.0: 0.8, joint_6.0: 0.9, joint_7.0: 0.6,
             joint_8.0: -0.3, joint_9.0: 0.8, joint_10.0: 0.9, joint_11.0: 0.6, joint_12.0: 1.1, joint_13.0: 0.2, joint_14.0: 0.6, joint_15.0: 0.6}
     grasp_wide: {joint_1.0: 0.4, joint_2.0: 0.6, joint_5.0: 0.4, joint_6.0: 0.6, joint_9.0: 0.4, joint_10.0: 0.6, joint_13.0: 0.0}
-    efforts: {joint_1.0: 0.3, joint_5.0: 0.3, joint_9.0: 0.3, joint_14.0: 0.3}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three spread fingers where a human spreads four"
   power_sphere:
     contact: palm
@@ -105,16 +108,16 @@ grasps:
     grasp: {joint_0.0: 0.2, joint_1.0: 0.9, joint_2.0: 1.0, joint_3.0: 0.8, joint_5.0: 0.9, joint_6.0: 1.0, joint_7.0: 0.8,
             joint_8.0: -0.2, joint_9.0: 0.9, joint_10.0: 1.0, joint_11.0: 0.8, joint_12.0: 1.35, joint_13.0: 0.5, joint_14.0: 0.8, joint_15.0: 0.8}
     grasp_wide: {joint_1.0: 0.5, joint_2.0: 0.7, joint_5.0: 0.5, joint_6.0: 0.7, joint_9.0: 0.5, joint_10.0: 0.7, joint_13.0: 0.3}
-    efforts: {joint_1.0: 0.35, joint_2.0: 0.35, joint_5.0: 0.35, joint_6.0: 0.35, joint_9.0: 0.35, joint_10.0: 0.35, joint_14.0: 0.35, joint_15.0: 0.35}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingers around the sphere where a human uses four"
   precision_sphere:
     contact: pads
     fingers: [thumb, index, middle, ring]
     aperture: [0.04, 0.10]
     grasp: {joint_0.0: 0.25, joint_1.0: 0.6, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.6, joint_6.0: 0.7, joint_7.0: 0.7,
-            joint_8.0: -0.25, joint_9.0: 0.6, joint_10.0: 0.7, joint_11.0: 0.7, joint_12.0: 1.3, joint_13.0: 0.4, joint_14.0: 0.6, joint_15.0: 0.7}
+            joint_8.0: -0.25, joint_9.0: 0.6, joint_10.0: 0.7, joint_11.0: 0.7, joint_12.0: 1.23, joint_13.0: 0.1, joint_14.0: 0.53, joint_15.0: 1.2}
     grasp_wide: {joint_1.0: 0.3, joint_2.0: 0.5, joint_5.0: 0.3, joint_6.0: 0.5, joint_9.0: 0.3, joint_10.0: 0.5, joint_13.0: 0.2}
-    efforts: {joint_2.0: 0.2, joint_3.0: 0.2, joint_6.0: 0.2, joint_7.0: 0.2, joint_10.0: 0.2, joint_11.0: 0.2, joint_15.0: 0.2}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "four pads where a human uses five"
   tripod:
     contact: pads
@@ -123,7 +126,7 @@ grasps:
     aperture: [0.005, 0.03]
     grasp: {joint_1.0: 1.0, joint_2.0: 0.6, joint_3.0: 0.4, joint_5.0: 1.0, joint_6.0: 0.6, joint_7.0: 0.4,
             joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.35, joint_13.0: 0.6, joint_14.0: 0.6, joint_15.0: 0.5}
-    efforts: {joint_2.0: 0.2, joint_3.0: 0.2, joint_6.0: 0.2, joint_7.0: 0.2, joint_15.0: 0.2}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
   extension_type:
     contact: pads
     object_approach: fingers
@@ -131,13 +134,13 @@ grasps:
     aperture: [0.005, 0.05]
     grasp: {joint_1.0: 0.25, joint_2.0: 0.05, joint_3.0: 0.05, joint_5.0: 0.25, joint_6.0: 0.05, joint_7.0: 0.05,
             joint_9.0: 0.25, joint_10.0: 0.05, joint_11.0: 0.05, joint_12.0: 1.25, joint_13.0: 0.3, joint_14.0: 0.2, joint_15.0: 0.2}
-    efforts: {joint_1.0: 0.25, joint_5.0: 0.25, joint_9.0: 0.25, joint_14.0: 0.25}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three flat fingers under the rim where a human uses four"
   sphere_4_finger:
     contact: pads
     fingers: [thumb, index, middle, ring]
     aperture: [0.04, 0.10]
     grasp: {joint_0.0: 0.2, joint_1.0: 0.75, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.75, joint_6.0: 0.9, joint_7.0: 0.7,
-            joint_8.0: -0.2, joint_9.0: 0.75, joint_10.0: 0.9, joint_11.0: 0.7, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.7, joint_15.0: 0.7}
+            joint_8.0: -0.2, joint_9.0: 0.75, joint_10.0: 0.9, joint_11.0: 0.7, joint_12.0: 1.23, joint_13.0: 0.1, joint_14.0: 0.53, joint_15.0: 1.2}
     grasp_wide: {joint_1.0: 0.45, joint_2.0: 0.6, joint_5.0: 0.45, joint_6.0: 0.6, joint_9.0: 0.45, joint_10.0: 0.6, joint_13.0: 0.3}
-    efforts: {joint_1.0: 0.3, joint_5.0: 0.3, joint_9.0: 0.3, joint_14.0: 0.3}
+    efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}

@@ -97,6 +97,14 @@ def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
     result = json.loads(r.stdout)
     assert result["success"] and json.loads((tmp_path / "result.json").read_text()) == result
     assert len(list((tmp_path / "f").glob("frame_*.png"))) >= 50
+    # the same trajectories against another scene: where the apple was recorded they hold it, 12 cm aside they miss it
+    same, moved = tmp_path / "same.yaml", tmp_path / "moved.yaml"
+    (x, y, z), turn = record.object.pose.position, list(record.object.pose.quaternion_wxyz)
+    same.write_text(f"pose: {[x, y, z, *turn]}\ntable_height: {record.object.table_height_m}\n")
+    moved.write_text(f"pose: {[x, y + 0.12, z, *turn]}\ntable_height: {record.object.table_height_m}\n")
+    assert run_lfo("simulate", str(path), "--scene", str(same)).returncode == 0
+    r = run_lfo("simulate", str(path), "--scene", str(moved))
+    assert r.returncode == 6 and "FAILED: GRASP: the hand closed without touching the object" in r.stdout, r.stdout
     failed = teacher.teach(None, "Pick up the apple", "ur5_allegro", default_scene(), grasp_type="power_sphere").record
     path = save_record(failed, tmp_path / "failed.yaml")
     r = run_lfo("simulate", str(path))

@@ -76,6 +76,12 @@ def register(commands) -> None:
         "and report per skill step: contact, grasp, lift, carry, release, penetration, unplanned contacts.",
     )
     p.add_argument("record", help="skill record (YAML or JSON) written by lfo teach")
+    p.add_argument(
+        "--scene",
+        metavar="FILE",
+        help="run the record's trajectories against this scene instead of the recorded one "
+        "(object pose, table height, and the scene's object and destination when it names them)",
+    )
     p.add_argument("-o", "--output", metavar="FILE.json", help="write the result as JSON")
     p.add_argument("--frames", metavar="DIR", help="write PNG frames of the execution (10 per second) into DIR")
     p.add_argument("--json", action="store_true")
@@ -351,7 +357,12 @@ def run_simulate(args) -> int:
     def warn(message):
         print(f"lfo: warning: {message}", file=sys.stderr)
 
-    result = simulate_record(args.record, frames=args.frames, warn=warn)
+    scene = None
+    if args.scene:
+        from lfo.skill.scene import load_scene
+
+        scene = load_scene(args.scene)
+    result = simulate_record(args.record, scene=scene, frames=args.frames, warn=warn)
     data = result.to_dict()
     if args.output:
         import json

@@ -18,7 +18,7 @@ on the table).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -241,14 +241,24 @@ def simulate_motions(
         return run.execute()
 
 
-def simulate_record(path, *, frames=None, warn=None) -> Simulation:
+def simulate_record(path, *, scene=None, frames=None, warn=None) -> Simulation:
     """Load the record at ``path`` with its robot (as :func:`lfo.skill.record.record_robot` finds it),
-    hand map, object and scene, and execute it; ``frames``, a folder, gets PNG pictures."""
+    hand map, object and scene, and execute it; ``frames``, a folder, gets PNG pictures.
+
+    ``scene``, a scene file's :class:`lfo.skill.scene.Scene`, replaces the record's: the same
+    trajectories run against the object where (and, when the scene names one, what) the scene
+    puts it, with the scene's destination when it gives one.
+    """
     from grasp_map.hand_map import hand_map_for
     from lfo.skill.record import load_record, record_object, record_robot, record_scene
 
     record = load_record(path)
     robot = record_robot(record, path, warn)
+    obj, recorded = record_object(record), record_scene(record)
+    if scene is not None:
+        obj = _scene_object(scene, obj)
+        destination = scene.destination if scene.destination is not None else recorded.destination
+        scene = replace(scene, destination=destination)
     if frames is not None:
         from pathlib import Path
 
@@ -258,7 +268,19 @@ def simulate_record(path, *, frames=None, warn=None) -> Simulation:
         if frames.exists() and not frames.is_dir():
             raise InputError(f"--frames {frames}: exists and is not a folder")
         frames.mkdir(parents=True, exist_ok=True)
-    return simulate(record, robot, hand_map_for(robot), record_object(record), record_scene(record), frames=frames)
+    return simulate(record, robot, hand_map_for(robot), obj, scene or recorded, frames=frames)
+
+
+def _scene_object(scene, recorded):
+    """The object a scene file names (the catalog's, stretched by its size_scale), else the record's."""
+    from grasp_map.catalog import default_catalog, generic_object
+
+    if scene.object is None:
+        return recorded
+    catalog = default_catalog()
+    if scene.object in catalog:
+        return catalog[scene.object].scaled(scene.size_scale)
+    return generic_object(scene.object, scene.size_scale)
 
 
 class _Frames:

@@ -86,25 +86,20 @@ class CollisionWorld:
     """A robot among obstacles, ready for repeated checks at configurations ``q`` (Pinocchio's)."""
 
     def __init__(self, robot, obstacles: Iterable[Obstacle] = (), *, margin: float = MARGIN):
-        from robots.model import joint_addresses, robot_spec
+        from robots.model import exclude_disabled_collisions, joint_addresses, qpos_indices, robot_spec
 
         mujoco = import_mujoco()
         spec, prefix = robot_spec(robot.spec, geometry=True)
         for geom in spec.geoms:
             geom.contype, geom.conaffinity, geom.margin = ROBOT, ROBOT, margin
-        for first, second in robot.spec.disabled_collisions:
-            if spec.body(_in_model(first, spec, prefix)) and spec.body(_in_model(second, spec, prefix)):
-                spec.add_exclude(bodyname1=_in_model(first, spec, prefix), bodyname2=_in_model(second, spec, prefix))
+        exclude_disabled_collisions(spec, robot.spec.disabled_collisions, prefix)
         self.obstacles = {o.name: o for o in obstacles}
         for obstacle in self.obstacles.values():
             _add_obstacle(spec, obstacle, margin, mujoco)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         self.robot, self.margin, self._mj = robot, margin, mujoco
-        addresses = joint_addresses(self.model, robot.spec, prefix)
-        names = robot.model.names
-        self._qpos_of = np.array([addresses[names[j]] for j in range(1, robot.model.njoints)])
-        self._q_of = np.array([robot.model.idx_qs[j] for j in range(1, robot.model.njoints)])
+        self._qpos_of, self._q_of = qpos_indices(robot, joint_addresses(self.model, robot.spec, prefix))
         self._owners, self._owner_of_geom = _owners(self.model, prefix, mujoco)
         self._mocap = {
             name: int(self.model.body_mocapid[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, f"obstacle/{name}")])
@@ -147,11 +142,6 @@ class CollisionWorld:
                 closest[key] = Contact(first, second, float(dist))
         contacts = tuple(sorted(closest.values(), key=lambda c: c.distance))
         return Clearance(min([self.margin, *(c.distance for c in contacts)]), contacts)
-
-
-def _in_model(link: str, spec, prefix: str) -> str:
-    """The MuJoCo body name of a link: an attached hand's links carry the hand prefix."""
-    return link if spec.body(link) is not None or not prefix else prefix + link
 
 
 def _add_obstacle(spec, obstacle: Obstacle, margin: float, mujoco) -> None:

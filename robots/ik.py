@@ -360,6 +360,9 @@ class MinkIK:
 
     def __post_init__(self):
         import mink
+
+        from robots.model import qpos_indices
+
         mujoco = import_mujoco()
 
         model, self.addresses, prefix = self.robot.mujoco()
@@ -385,8 +388,7 @@ class MinkIK:
             int(model.jnt_dofadr[j]) for j in range(model.njnt) if mj_names[int(model.jnt_qposadr[j])] not in velocity
         ]
         self.constraints = [mink.DofFreezingTask(model, hand_dofs)] if hand_dofs else []
-        self.qpos_of = np.array([self.addresses[self.robot.model.names[j]] for j in range(1, self.robot.model.njoints)])
-        self.q_of = np.array([self.robot.model.idx_qs[j] for j in range(1, self.robot.model.njoints)])
+        self.qpos_of, self.q_of = qpos_indices(self.robot, self.addresses)
         self.arm_q = self.robot.arm_q
         self._check = PinocchioIK(self.robot, self.robot.frame_id(self.frame))
 

@@ -514,6 +514,30 @@ def joint_addresses(model, spec: RobotSpec, prefix: str) -> dict[str, int]:
     return addresses
 
 
+def qpos_indices(robot, addresses: dict[str, int]) -> tuple[np.ndarray, np.ndarray]:
+    """(qpos addresses, Pinocchio q indices) of the robot's joints in a MuJoCo model of it, from
+    :func:`joint_addresses`: ``qpos[first] = q[second]`` copies a configuration across."""
+    joints = range(1, robot.model.njoints)
+    return (np.array([addresses[robot.model.names[j]] for j in joints]), np.array([robot.model.idx_qs[j] for j in joints]))
+
+
+def mujoco_body(spec, link: str, prefix: str) -> str | None:
+    """The body name of ``link`` in a MuJoCo spec from :func:`robot_spec` (an attached hand's
+    links carry the hand prefix), or None when the spec has no such body."""
+    for name in (link, prefix + link):
+        if spec.body(name) is not None:
+            return name
+    return None
+
+
+def exclude_disabled_collisions(spec, pairs, prefix: str) -> None:
+    """Leave the link ``pairs`` (a robot's ``disabled_collisions``) out of the spec's contacts."""
+    for first, second in pairs:
+        a, b = mujoco_body(spec, first, prefix), mujoco_body(spec, second, prefix)
+        if a and b:
+            spec.add_exclude(bodyname1=a, bodyname2=b)
+
+
 def build_mujoco(spec: RobotSpec):
     """(MjModel, {pinocchio joint name: qpos address}, hand body prefix) of the robot, kinematics only."""
     arm, prefix = robot_spec(spec)

@@ -83,7 +83,7 @@ class PhysicsScene:
     """The MuJoCo model of a record's robot, table and object, ready to run."""
 
     def __init__(self, robot, hand_map, obj, scene, efforts: dict[str, float]):
-        from robots.model import joint_addresses, robot_spec
+        from robots.model import exclude_disabled_collisions, joint_addresses, mujoco_body, qpos_indices, robot_spec
 
         mujoco = import_mujoco()
         spec, prefix = robot_spec(robot.spec, geometry=True, inertia=True)
@@ -98,21 +98,15 @@ class PhysicsScene:
             geom.rgba = [0.75, 0.75, 0.78, 1.0]
         for joint in spec.joints:
             joint.damping, joint.frictionloss, joint.armature = [0.5, 0.0, 0.0], 0.0, 0.01
-        for first, second in robot.spec.disabled_collisions:
-            a, b = _body(spec, first, prefix), _body(spec, second, prefix)
-            if a and b:
-                spec.add_exclude(bodyname1=a, bodyname2=b)
+        exclude_disabled_collisions(spec, robot.spec.disabled_collisions, prefix)
         self._add_actuators(spec, robot, prefix, efforts, mujoco)
         self._add_table_and_object(spec, obj, scene, mujoco)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         self.robot, self.scene, self._mj = robot, scene, mujoco
-        addresses = joint_addresses(self.model, robot.spec, prefix)
-        names = robot.model.names
-        self.qpos_of = np.array([addresses[names[j]] for j in range(1, robot.model.njoints)])
-        self.q_of = np.array([robot.model.idx_qs[j] for j in range(1, robot.model.njoints)])
+        self.qpos_of, self.q_of = qpos_indices(robot, joint_addresses(self.model, robot.spec, prefix))
         self.object_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, OBJECT)
-        self.tool_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, _body(spec, robot.spec.tool_frame, prefix))
+        self.tool_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, mujoco_body(spec, robot.spec.tool_frame, prefix))
         self.owner = _owners(self.model, prefix, mujoco)
         self.contact_links = contact_links
 
@@ -483,13 +477,6 @@ def _hand_change(positions: np.ndarray, hand: np.ndarray) -> int | None:
         delta = np.abs(positions[k] - positions[k - 1])
         if delta[hand].max(initial=0.0) > 1e-9 and delta[arm].max(initial=0.0) <= 1e-12:
             return k
-    return None
-
-
-def _body(spec, link: str, prefix: str) -> str | None:
-    for name in (link, prefix + link):
-        if spec.body(name) is not None:
-            return name
     return None
 
 

@@ -21,6 +21,21 @@ from lfo_base.poses import quaternion_wxyz
 ROBOT_RGBA, HIT_RGBA = [0.75, 0.75, 0.78, 1.0], [0.95, 0.15, 0.1, 1.0]
 
 
+def add_light(worldbody) -> None:
+    """The pictures' light: high, in front of the robot and to its right."""
+    worldbody.add_light(pos=[0.5, -0.5, 2.0], dir=[-0.2, 0.2, -1.0], diffuse=[0.8, 0.8, 0.8], castshadow=False)
+
+
+def scene_camera(mujoco, object_position, table_height: float):
+    """The pictures' free camera: looking past the robot at the object at ``object_position``
+    (m, robot base frame) on the table at ``table_height`` (m)."""
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+    camera.lookat[:] = [*(0.6 * np.asarray(object_position[:2], dtype=float)).tolist(), table_height + 0.25]
+    camera.distance, camera.azimuth, camera.elevation = 1.6, -140.0, -22.0
+    return camera
+
+
 class RobotRenderer:
     """Pictures of ``robot`` with ``obj`` (its pose given per picture) on a table at ``table_height``."""
 
@@ -30,7 +45,7 @@ class RobotRenderer:
         select_backend()
         mujoco = import_mujoco()
 
-        from robots.model import joint_addresses, robot_spec
+        from robots.model import joint_addresses, qpos_indices, robot_spec
 
         spec, prefix = robot_spec(robot.spec, geometry=True)
         world = spec.worldbody
@@ -61,20 +76,17 @@ class RobotRenderer:
             body.add_geom(
                 type=kind, material="lfo_object", contype=0, conaffinity=0, rgba=[0.85, 0.2, 0.2, part.alpha], **kwargs
             )
-        world.add_light(pos=[0.5, -0.5, 2.0], dir=[-0.2, 0.2, -1.0], diffuse=[0.8, 0.8, 0.8], castshadow=False)
+        add_light(world)
         spec.visual.global_.offwidth = max(size, 64)
         spec.visual.global_.offheight = max(size, 64)
         self.model = spec.compile()
         self.model.vis.headlight.ambient[:] = 0.35
         self.model.vis.headlight.diffuse[:] = 0.5
         self.data = mujoco.MjData(self.model)
-        self.addresses = joint_addresses(self.model, robot.spec, prefix)
+        self._qpos_of, self._q_of = qpos_indices(robot, joint_addresses(self.model, robot.spec, prefix))
         self.robot, self.object_pose, self.prefix = robot, object_pose, prefix
         self.renderer = mujoco.Renderer(self.model, size, size)
-        self.camera = mujoco.MjvCamera()
-        self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self.camera.lookat[:] = [*(0.6 * object_pose.translation[:2]).tolist(), table_height + 0.25]
-        self.camera.distance, self.camera.azimuth, self.camera.elevation = 1.6, -140.0, -22.0
+        self.camera = scene_camera(mujoco, object_pose.translation, table_height)
         self._mj = mujoco
         self._mocap = int(self.model.body_mocapid[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "lfo_object")])
         self._links = {}  # robot geom -> its link
@@ -87,9 +99,8 @@ class RobotRenderer:
     def render(self, q: np.ndarray, object_pose: pin.SE3 | None = None, highlight=()) -> np.ndarray:
         """(size, size, 3) uint8 picture at Pinocchio configuration ``q`` with the object at
         ``object_pose`` (default: where it started) and the ``highlight`` links in red."""
-        model, mj = self.robot.model, self._mj
-        for j in range(1, model.njoints):
-            self.data.qpos[self.addresses[model.names[j]]] = q[model.idx_qs[j]]
+        mj = self._mj
+        self.data.qpos[self._qpos_of] = np.asarray(q)[self._q_of]
         pose = self.object_pose if object_pose is None else object_pose
         self.data.mocap_pos[self._mocap], self.data.mocap_quat[self._mocap] = pose.translation, quaternion_wxyz(pose)
         for g, link in self._links.items():

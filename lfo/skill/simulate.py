@@ -24,6 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from lfo.skill.record import Skill, SkillRecord
+from lfo.skill.render import add_light, scene_camera
 from lfo.skill.timing import DWELL
 from lfo.skill.world import OBJECT, TABLE, object_primitives, table_obstacle
 from lfo_base.mj import import_mujoco
@@ -139,7 +140,7 @@ class PhysicsScene:
                 friction=[FRICTION, 0.005, 0.0001],
                 rgba=[0.55, 0.42, 0.3, 1.0],
             )
-        spec.worldbody.add_light(pos=[0.5, -0.5, 2.0], dir=[-0.2, 0.2, -1.0], diffuse=[0.8, 0.8, 0.8], castshadow=False)
+        add_light(spec.worldbody)
         body = spec.worldbody.add_body(
             name=OBJECT, pos=scene.pose.translation.tolist(), quat=quaternion_wxyz(scene.pose).tolist()
         )
@@ -173,10 +174,15 @@ class PhysicsScene:
         self.data.ctrl[: len(self.q_of)] = np.asarray(q)[self.q_of]
 
     def object_pose(self) -> pin.SE3:
-        return pin.SE3(self.data.xmat[self.object_body].reshape(3, 3).copy(), self.data.xpos[self.object_body].copy())
+        """The object's frame in the robot base frame, now."""
+        return self._pose(self.object_body)
 
     def tool_pose(self) -> pin.SE3:
-        return pin.SE3(self.data.xmat[self.tool_body].reshape(3, 3).copy(), self.data.xpos[self.tool_body].copy())
+        """The robot's tool frame in the robot base frame, now."""
+        return self._pose(self.tool_body)
+
+    def _pose(self, body: int) -> pin.SE3:
+        return pin.SE3(self.data.xmat[body].reshape(3, 3).copy(), self.data.xpos[body].copy())
 
     def contacts(self) -> list[tuple[str, str, float]]:
         """(owner, owner, distance) of every active contact (owners: links, ``object``, ``table``)."""
@@ -288,9 +294,7 @@ class _Frames:
         self.physics.model.vis.global_.offwidth = max(self.physics.model.vis.global_.offwidth, self.size)
         self.physics.model.vis.global_.offheight = max(self.physics.model.vis.global_.offheight, self.size)
         self.renderer = mj.Renderer(self.physics.model, self.size, self.size)
-        self.camera = mj.MjvCamera()
-        self.camera.lookat[:] = [*(0.6 * self.physics.scene.pose.translation[:2]), self.physics.scene.table_height + 0.25]
-        self.camera.distance, self.camera.azimuth, self.camera.elevation = 1.6, -140.0, -22.0
+        self.camera = scene_camera(mj, self.physics.scene.pose.translation, self.physics.scene.table_height)
         return self
 
     def capture(self) -> None:
@@ -337,7 +341,7 @@ class _Run:
             holding, outcome = self._play(step, holding)
             outcomes.append(outcome)
             poses.append(p.object_pose())
-            if not outcome.ok and reason is None:
+            if not outcome.ok:
                 reason = f"{step.skill.value}: {outcome.problem}"
         if reason is None and self.penetration > PENETRATION:
             reason = f"a contact went {self.penetration * 1e3:.1f} mm deep ({self.deepest})"
@@ -388,7 +392,7 @@ class _Run:
             return True, StepOutcome(kind.value, problem is None, checks, problem)
         if kind is Skill.RELEASE:
             self._watch(0.3)
-            still = {a for a, b, _ in p.contacts() if b == OBJECT} | {b for a, b, _ in p.contacts() if a == OBJECT}
+            still = {a if b == OBJECT else b for a, b, _ in p.contacts() if OBJECT in (a, b)}
             checks["released"] = not (still & p.contact_links)
             if not checks["released"]:
                 problem = "the hand went away with the object still in it"

@@ -18,7 +18,6 @@ executed with.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -167,15 +166,13 @@ def _add_obstacle(spec, obstacle: Obstacle, margin: float, mujoco) -> None:
 
 def _owners(model, prefix: str, mujoco) -> tuple[list[str], np.ndarray]:
     """(names, owner index per geom): the link (body, without the hand prefix) or obstacle of every geom."""
+    from robots.model import geom_links
+
     names: list[str] = []
     owner = np.zeros(model.ngeom, dtype=int)
-    for g in range(model.ngeom):
+    for g, link in enumerate(geom_links(model, prefix)):
         geom = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
-        if geom.startswith("obstacle/"):
-            name = geom.split("/")[1]
-        else:
-            body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.geom_bodyid[g])) or ""
-            name = re.sub(f"^{re.escape(prefix)}", "", body) if prefix else body
+        name = geom.split("/")[1] if geom.startswith("obstacle/") else link
         if name not in names:
             names.append(name)
         owner[g] = names.index(name)

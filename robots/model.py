@@ -521,6 +521,17 @@ def qpos_indices(robot, addresses: dict[str, int]) -> tuple[np.ndarray, np.ndarr
     return (np.array([addresses[robot.model.names[j]] for j in joints]), np.array([robot.model.idx_qs[j] for j in joints]))
 
 
+def geom_links(model, prefix: str) -> list[str]:
+    """The body of every geom of a compiled MuJoCo model (ngeom names), an attached hand's
+    without its prefix: the robot link a geom belongs to ("world" for the world body's)."""
+    mujoco = import_mujoco()
+    names = []
+    for g in range(model.ngeom):
+        body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.geom_bodyid[g])) or ""
+        names.append(body[len(prefix) :] if prefix and body.startswith(prefix) else body)
+    return names
+
+
 def mujoco_body(spec, link: str, prefix: str) -> str | None:
     """The body name of ``link`` in a MuJoCo spec from :func:`robot_spec` (an attached hand's
     links carry the hand prefix), or None when the spec has no such body."""

@@ -45,7 +45,7 @@ class RobotRenderer:
         select_backend()
         mujoco = import_mujoco()
 
-        from robots.model import joint_addresses, qpos_indices, robot_spec
+        from robots.model import geom_links, joint_addresses, qpos_indices, robot_spec
 
         spec, prefix = robot_spec(robot.spec, geometry=True)
         world = spec.worldbody
@@ -89,12 +89,10 @@ class RobotRenderer:
         self.camera = scene_camera(mujoco, object_pose.translation, table_height)
         self._mj = mujoco
         self._mocap = int(self.model.body_mocapid[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "lfo_object")])
-        self._links = {}  # robot geom -> its link
-        for g in range(self.model.ngeom):
-            body = int(self.model.geom_bodyid[g])
-            name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_BODY, body) or ""
-            if body != 0 and name != "lfo_object":
-                self._links[g] = name[len(prefix) :] if prefix and name.startswith(prefix) else name
+        links = geom_links(self.model, prefix)
+        self._links = {  # robot geom -> its link
+            g: link for g, link in enumerate(links) if self.model.geom_bodyid[g] != 0 and link != "lfo_object"
+        }
 
     def render(self, q: np.ndarray, object_pose: pin.SE3 | None = None, highlight=()) -> np.ndarray:
         """(size, size, 3) uint8 picture at Pinocchio configuration ``q`` with the object at

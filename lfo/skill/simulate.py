@@ -490,14 +490,12 @@ def _joint(spec, name: str, prefix: str) -> str:
 
 def _owners(model, prefix: str, mujoco) -> np.ndarray:
     """The owner (link without the hand prefix, ``object`` or ``table``) of every geom."""
+    from robots.model import geom_links
+
     owners = []
-    for g in range(model.ngeom):
+    for g, link in enumerate(geom_links(model, prefix)):
         name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
-        if name == TABLE or name.startswith(OBJECT + "/"):
-            owners.append(TABLE if name == TABLE else OBJECT)
-            continue
-        body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.geom_bodyid[g])) or ""
-        owners.append(body[len(prefix) :] if prefix and body.startswith(prefix) else body)
+        owners.append(TABLE if name == TABLE else OBJECT if name.startswith(OBJECT + "/") else link)
     return np.array(owners, dtype=object)
 
 

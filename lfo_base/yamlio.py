@@ -13,7 +13,11 @@ from lfo_base.errors import InputError, NotFoundError
 
 # libyaml's C loader and dumper when PyYAML has them (several times faster), else Python's.
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):
+    """Writes repeated values out in full: anchors and aliases (``&id001``) are not read by every tool."""
+
+    def ignore_aliases(self, data) -> bool:
+        return True
 
 
 def read_user_text(path: str | Path, kind: str = "YAML", what: str | None = None) -> str:

@@ -90,6 +90,9 @@ class RobotFile(FileModel):
     arm_joints: Annotated[list[Name], Field(min_length=1)]
     hand_joints: list[Name] = []
     tool_frame: Name
+    # The link MoveIt's end effector hangs from (Grasp.grasp_pose is of this link). Default: the
+    # SRDF's end_effector parent_link, else the attached hand's parent_frame, else the tool frame.
+    ee_parent_link: Name | None = None
     hand: Name | None = None  # a shipped grasp map's name, or a grasp-map file relative to this file
     home: Literal["srdf"] | dict[Name, Number] = "srdf"
     limits: Literal["urdf"] | dict[Name, tuple[Number, Number]] = "urdf"
@@ -150,6 +153,7 @@ class RobotSpec:
     arm_joints: tuple[str, ...]
     hand_joints: tuple[str, ...]
     tool_frame: str
+    ee_parent_link: str  # the link MoveIt's end effector hangs from
     hand: str | Path | None
     home: str | dict[str, float]
     limits: dict[str, tuple[float, float]]
@@ -217,6 +221,9 @@ def parse_spec(data: Any, source: str, folder: Path | None = None, text: str | N
         arm_joints=tuple(raw.arm_joints),
         hand_joints=tuple(raw.hand_joints),
         tool_frame=raw.tool_frame,
+        ee_parent_link=raw.ee_parent_link
+        or _srdf_end_effector_parent(srdf)
+        or (attach.parent_frame if attach else raw.tool_frame),
         hand=hand,
         home=raw.home,
         limits={} if raw.limits == "urdf" else {j: (float(lo), float(hi)) for j, (lo, hi) in raw.limits.items()},
@@ -234,6 +241,14 @@ def _srdf_disabled_pairs(srdf: Path | None) -> tuple[tuple[str, str], ...]:
         return ()
     pairs = ET.parse(srdf).getroot().iter("disable_collisions")
     return tuple((e.get("link1", ""), e.get("link2", "")) for e in pairs)
+
+
+def _srdf_end_effector_parent(srdf: Path | None) -> str | None:
+    """The ``parent_link`` of an SRDF's first ``end_effector`` (None without one)."""
+    if srdf is None:
+        return None
+    element = ET.parse(srdf).getroot().find("end_effector")
+    return None if element is None else element.get("parent_link")
 
 
 def robot_names() -> list[str]:
@@ -269,6 +284,8 @@ class Robot:
     home: np.ndarray
     lower: np.ndarray
     upper: np.ndarray
+    base_link: str  # the URDF link the base frame is: the parent link of the first arm joint
+    tool_in_ee_parent: pin.SE3  # the tool frame in the end effector's parent link (a fixed transform)
     _mujoco: Any = field(default=None, repr=False)
 
     @property
@@ -299,6 +316,11 @@ class Robot:
         fid = self.frame_id(frame)
         pin.framesForwardKinematics(self.model, data, np.asarray(q, dtype=float))
         return data.oMf[fid].copy()
+
+    def is_prismatic(self, joint: str) -> bool:
+        """Whether ``joint`` slides (its position in m, its effort in N) rather than turns."""
+        kind = self.model.joints[self.model.getJointId(joint)].shortname()
+        return re.fullmatch(r"JointModel(P[XYZ]|PrismaticUnaligned)", kind) is not None
 
     def with_hand(self, q: np.ndarray, hand: dict[str, float] | None) -> np.ndarray:
         """``q`` with the named hand joints set (rad or m)."""
@@ -393,7 +415,31 @@ def _build(spec: RobotSpec) -> Robot:
         home,
         lower,
         upper,
+        _base_link(spec, model),
+        _tool_in_ee_parent(spec, model),
     )
+
+
+def _base_link(spec: RobotSpec, model) -> str:
+    """The link whose frame is the model's base frame: the first arm joint's parent link, where
+    it sits at the model's origin (it does on every example-robot-data arm), else the root."""
+    parent = model.frames[model.frames[model.getFrameId(spec.arm_joints[0])].parentFrame]
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, pin.neutral(model))
+    at_origin = data.oMf[model.getFrameId(parent.name)].isIdentity(1e-9)
+    return parent.name if at_origin and parent.type == pin.FrameType.BODY else model.frames[1].name
+
+
+def _tool_in_ee_parent(spec: RobotSpec, model) -> pin.SE3:
+    """The tool frame's pose in the end effector's parent link; both must ride on one joint."""
+    if not model.existFrame(spec.ee_parent_link):
+        raise ValidationError(spec.source, None, "ee_parent_link", f"the model has no link {spec.ee_parent_link!r}")
+    parent, tool = (model.frames[model.getFrameId(name)] for name in (spec.ee_parent_link, spec.tool_frame))
+    if parent.parentJoint != tool.parentJoint:
+        raise ValidationError(
+            spec.source, None, "ee_parent_link", f"link {parent.name!r} moves against the tool frame {tool.name!r}"
+        )
+    return parent.placement.actInv(tool.placement)
 
 
 def _home(spec: RobotSpec, model) -> np.ndarray:

@@ -24,7 +24,7 @@ from lfo.affordance import AffordanceDB, AffordanceEntry
 from lfo.affordance_csv import export_csv, import_csv, read_csv
 from lfo.matching import make_key
 from lfo.parsing import default_vocabulary, parse_instruction
-from lfo.skill.export import FORMATS, export
+from lfo.skill.export import TEXT_FORMATS, export
 from lfo.skill.record import load_record, validate
 from lfo_base.errors import LfoError
 from lfo_base.yamlio import parse_yaml
@@ -262,8 +262,12 @@ def test_record_loader_rejects_every_broken_record_cleanly(record, tmp_path, dat
         event("refused")
         return
     event("still valid: exported")
-    for fmt in FORMATS:  # what validates, every exporter writes, without NaN
-        out = export(checked, fmt)
+    for fmt in TEXT_FORMATS:  # what validates, every exporter writes without NaN, or refuses in one line
+        try:
+            out = export(checked, fmt)
+        except LfoError as err:  # e.g. a record without its robot's links cannot become a ROS message
+            assert "\n" not in str(err) and fmt == "moveit"
+            continue
         assert "NaN" not in out and "Infinity" not in out and ".nan" not in out
     target = tmp_path / "record.yaml"
     target.write_text(yaml.safe_dump(mutated, allow_unicode=True), encoding="utf-8")
@@ -284,7 +288,7 @@ def test_exporters_write_every_valid_record(record, data):
             pose["position"] = data.draw(st.lists(numbers, min_size=3, max_size=3))
     mutated["recognition"]["grasp_type"] = data.draw(st.sampled_from(list(TAX.ids)))
     checked = validate(mutated, "mutated")
-    for fmt in FORMATS:
+    for fmt in TEXT_FORMATS:
         out = export(checked, fmt)
         parsed = json.loads(out) if out.lstrip().startswith(("{", "[")) else yaml.safe_load(out)
         assert parsed

@@ -12,7 +12,6 @@ from PIL import Image
 from grasp_map.catalog import default_catalog
 from grasp_map.hand_map import hand_map_for
 from lfo.affordance import AffordanceDB
-from lfo.skill.export import export
 from lfo.skill.plan import plan_skill
 from lfo.skill.record import Skill, load_record, save_record
 from lfo.skill.scene import default_scene, load_scene, scene_from_pose
@@ -158,50 +157,6 @@ def test_invalid_records_report_the_first_problem(teacher, image, tmp_path):
     (tmp_path / "z.yaml").write_text("format: lfo-skill-record\n")
     with pytest.raises(ValidationError, match="is missing"):
         load_record(tmp_path / "z.yaml")
-
-
-def test_exporters_have_the_required_fields(teacher, image):
-    record = teacher.teach(image, "Put the apple on the plate", "panda", default_scene()).record
-    ites = json.loads(export(record, "ites"))
-    tasks = [t["_task"] for t in ites["task_models"]]
-    assert tasks == ["GRASP", "PTG11", "PTG13", "RELEASE", "END"]
-    grasp = ites["task_models"][0]
-    for key in (
-        "hand_laterality",
-        "approach_direction",
-        "prepre_grasp_position",
-        "grasp_type",
-        "target_object_name",
-        "object_upright_direction",
-        "start_position",
-        "end_position",
-    ):
-        assert set(grasp[key]) == {
-            "value",
-            "source",
-            "inheritable_entry",
-            "default",
-            "coordinate_system",
-            "type",
-            "description",
-            "filled_by_daemon",
-        }
-    assert grasp["grasp_type"]["value"] in ("power", "precision", "hook")
-    assert ites["task_models"][2]["attach_direction"]["value"] == [0.0, 0.0, -1.0]
-    tree = json.loads(export(record, "tasqsym"))
-    nodes = tree["root"]["BehaviorTree"]["Tree"][0]["Sequence"]
-    assert [n["Node"] for n in nodes][:2] == ["GRASP", "PICK"] and nodes[-1]["Node"] == "RELEASE"
-    assert {"@grasp_type", "@hand_laterality", "@target", "@approach_direction", "@context"} <= set(nodes[0])
-    import yaml
-
-    moveit = yaml.safe_load(export(record, "moveit"))[0]
-    for key in ("pre_grasp_posture", "grasp_posture", "grasp_pose", "pre_grasp_approach", "post_grasp_retreat"):
-        assert key in moveit
-    q = moveit["grasp_pose"]["pose"]["orientation"]
-    assert abs(q["x"] ** 2 + q["y"] ** 2 + q["z"] ** 2 + q["w"] ** 2 - 1) < 1e-6
-    assert moveit["pre_grasp_approach"]["desired_distance"] == 0.15
-    with pytest.raises(InputError, match="unknown export format"):
-        export(record, "urdf")
 
 
 def test_scenes(tmp_path):

@@ -18,7 +18,7 @@ def run_demo(args) -> int:
     from PIL import Image
 
     from lfo.affordance import AffordanceDB
-    from lfo.skill.export import FORMATS, export
+    from lfo.skill.export import TEXT_FORMATS, export
     from lfo.skill.record import save_record
     from lfo.skill.render import render_record
     from lfo.skill.scene import default_scene
@@ -61,7 +61,7 @@ def run_demo(args) -> int:
         record = save_record(result.record, out / f"{robot}.yaml")
         files = [record]
         if result.feasible:
-            for fmt in FORMATS:
+            for fmt in TEXT_FORMATS:
                 suffix = "yaml" if fmt == "moveit" else "json"
                 files.append(write_atomic(out / f"{robot}.{fmt}.{suffix}", export(result.record, fmt)))
         files.append(render_record(result.record, out / f"{robot}.png"))  # an infeasible plan shows where it failed

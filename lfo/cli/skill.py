@@ -52,10 +52,13 @@ def register(commands) -> None:
     )
     p.set_defaults(run=run_teach)
 
-    p = commands.add_parser("export", help="export a skill record to ITES, tasqsym or MoveIt")
+    p = commands.add_parser("export", help="export a skill record to ITES, tasqsym, MoveIt or a ROS 2 bag")
     p.add_argument("record", help="skill record (YAML or JSON) written by lfo teach")
     p.add_argument("--format", required=True, choices=FORMATS, help="target format")
-    p.add_argument("-o", "--output", help="file to write (default: standard output)")
+    p.add_argument(
+        "--ros", type=int, choices=(1, 2), default=2, help="moveit: ROS 1 (secs/nsecs) or ROS 2 (sec/nanosec) messages"
+    )
+    p.add_argument("-o", "--output", help="file to write (default: standard output); rosbag: a new folder (required)")
     p.set_defaults(run=run_export)
 
     p = commands.add_parser(
@@ -333,11 +336,18 @@ def _teach_batch(args) -> int:
 
 
 def run_export(args) -> int:
-    from lfo.skill.export import export
+    from lfo.skill.export import export, write_rosbag
     from lfo.skill.record import load_record
     from lfo_base.atomic import write_atomic
+    from lfo_base.errors import InputError
 
-    text = export(load_record(args.record), args.format)
+    if args.format == "rosbag":
+        if not args.output:
+            raise InputError("--format rosbag needs -o: the new folder to write the bag in")
+        write_rosbag(load_record(args.record), args.output)
+        print(f"wrote {args.output} (rosbag2: /lfo/grasp, /lfo/joint_trajectory)")
+        return 0
+    text = export(load_record(args.record), args.format, args.ros)
     if args.output:
         write_atomic(args.output, text)
         print(f"wrote {args.output}")

@@ -157,6 +157,10 @@ class GraspSkill(_Step):
     grasp_pose: PoseRecord
     pregrasp_hand: HandPosture
     grasp_hand: HandPosture
+    start_pose: PoseRecord | None = None  # the tool frame where the step's motion starts (home)
+    # the squeeze a gripper's jaws may apply (N): the largest effort of a prismatic finger joint;
+    # 0 where the hand's efforts are joint torques, which give no single contact force
+    max_contact_force_n: NonNegative | None = None
 
 
 class DetachSkill(_Step):
@@ -281,6 +285,9 @@ class RobotRecord(FileModel):
     name: Name
     hand: Name  # the hand of the grasp map (its ``hand:`` name)
     tool_frame: Name
+    base_link: Name | None = None  # the URDF link the record's frame is (None: a record written before it was kept)
+    ee_parent_link: Name | None = None  # the link MoveIt's end effector hangs from
+    tool_in_ee_parent: PoseRecord | None = None  # the tool frame in that link (fixed)
     joint_names: list[Name]  # the order of every waypoint's q
     laterality: Literal["right", "left"] = "right"
     file: StrictStr | None = None  # the robot file, as given (None: a shipped robot, by name)
@@ -346,7 +353,7 @@ class SkillRecord(FileModel):
     version: Literal[1] = VERSION
     units: Units = Units()
     quaternion_order: Literal["wxyz"] = "wxyz"
-    frame: Name  # the robot base frame every pose is expressed in
+    frame: Name  # the robot base frame every pose is expressed in: its URDF link (robot.base_link)
     created_by: StrictStr = f"lfo {__version__}"
     demonstration: Demonstration
     recognition: Recognition

@@ -178,6 +178,12 @@ def _trajectory(step) -> dict:
     }
 
 
+def _contact_force(robot, efforts: dict[str, float]) -> float:
+    """The largest jaw force (N) of the hand's prismatic joints; 0 for a hand of revolute joints."""
+    forces = [e for joint, e in efforts.items() if robot.is_prismatic(joint)]
+    return round(float(max(forces, default=0.0)), 6)
+
+
 def _grasp_step(step, plan, robot, taxonomy, waypoints) -> GraspSkill:
     grasp_type, candidate = taxonomy[plan.grasp_type], plan.candidate
     hand_joints = list(robot.spec.hand_joints)
@@ -194,6 +200,8 @@ def _grasp_step(step, plan, robot, taxonomy, waypoints) -> GraspSkill:
         standoff_m=step.params["standoff_m"],
         pregrasp_pose=PoseRecord.of(candidate.pregrasp),
         grasp_pose=PoseRecord.of(candidate.pose),
+        start_pose=PoseRecord.of(robot.fk(step.path[0])),
+        max_contact_force_n=_contact_force(robot, plan.hand_efforts),
         pregrasp_hand=HandPosture(joint_names=hand_joints, positions=list(_rounded(plan.hand_open[j] for j in hand_joints))),
         grasp_hand=HandPosture(
             joint_names=hand_joints,
@@ -245,7 +253,7 @@ def build_record(
         skills.append({**entry, "trajectory": _trajectory(step)})
     spec = robot.spec
     data = {
-        "frame": f"{robot.name} base",
+        "frame": robot.base_link,
         "demonstration": {
             "instruction": instruction,
             "parse": parse,
@@ -257,6 +265,9 @@ def build_record(
             "name": robot.name,
             "hand": str(hand),
             "tool_frame": spec.tool_frame,
+            "base_link": robot.base_link,
+            "ee_parent_link": spec.ee_parent_link,
+            "tool_in_ee_parent": PoseRecord.of(robot.tool_in_ee_parent),
             "joint_names": robot.joint_names,
             "laterality": parse.get("laterality") or "right",
             "file": None if spec.file is None else str(spec.file),

@@ -19,6 +19,7 @@ attach:
 hand_joints: [joint_0.0, joint_1.0, joint_2.0, joint_3.0, joint_4.0, joint_5.0, joint_6.0, joint_7.0,
               joint_8.0, joint_9.0, joint_10.0, joint_11.0, joint_12.0, joint_13.0, joint_14.0, joint_15.0]
 tool_frame: palm_link             # x out of the palm, z along the fingers, y toward the thumb side
+ee_parent_link: tool0             # MoveIt's end effector hangs from the flange (the UR5's SRDF declares none)
 hand: allegro_right
 home:                             # rad; a bent-elbow pose away from the UR5's singular zero
   shoulder_pan_joint: 0.0

@@ -70,6 +70,7 @@ class Action:
     object: str | None
     destination: str | None = None
     source: str | None = None
+    others: tuple[str, ...] = ()  # the clause's other coordinated phrases ("the apple and the banana"): not grasped
 
 
 @dataclass(frozen=True)
@@ -171,7 +172,7 @@ def parse_instruction(text: str, db=None, vocabulary: Vocabulary | None = None) 
         raise InputError(f"instruction {text!r}: found neither a verb nor an object")
     first = next((p for p in parsed if p["task"] != "unknown"), parsed[0])
     actions = tuple(
-        Action(p["verb"], p["task"], p["object"], p["destination"], p["source"])
+        Action(p["verb"], p["task"], p["object"], p["destination"], p["source"], tuple(p["others"]))
         for p in parsed
         if p["verb"] is not None or p is first
     )
@@ -279,10 +280,15 @@ def _parse_clause(words: list[str], vocab: Vocabulary, db) -> dict[str, Any] | N
     obj, attributes = _object_words(chosen, match)
     if verb is None and obj is None:
         return None
+    # Coordinated direct objects beside the grasped one are not grasped; the direct object of a
+    # clause whose grasped object is its instrument or source is what it acts on ("wipe the table").
+    direct = _conjuncts(phrases.get("direct", []))
+    others = [_phrase_text(c) for c in direct if c != chosen] if chosen in direct else []
     return {
         "verb": verb,
         "task": task,
         "object": obj,
+        "others": [o for o in others if o and o not in _PRONOUNS],
         "match": match,
         "attributes": attributes,
         "destination": _phrase_text(phrases.get("destination")),

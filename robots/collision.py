@@ -18,6 +18,7 @@ executed with.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -39,6 +40,20 @@ class Primitive:
     kind: str
     size: tuple[float, ...]
     pose: pin.SE3
+
+    def top(self) -> float:
+        """The highest point of the primitive along its frame's z axis (m)."""
+        rz, z = self.pose.rotation[2], float(self.pose.translation[2])
+        if self.kind == "box":
+            return z + float(np.abs(rz) @ np.asarray(self.size))
+        if self.kind == "ellipsoid":
+            return z + float(np.linalg.norm(rz * np.asarray(self.size)))
+        radius = self.size[0]
+        if self.kind == "sphere":
+            return z + radius
+        along = abs(float(rz[2])) * self.size[1]  # cylinder and capsule: half length along their z
+        across = radius * math.sqrt(max(0.0, 1.0 - float(rz[2]) ** 2))
+        return z + along + (radius if self.kind == "capsule" else across)
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,7 @@ import json
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from lfo_base.poses import make_pose, pose_from_wxyz
 from robots.collision import CollisionWorld, Obstacle, Primitive
@@ -80,3 +81,28 @@ def test_cli_ik_refuses_self_collisions_and_prints_the_clearance():
     r = run_lfo("ik", "--robot", "panda", "--target", "0.4 0.1 0.4 0 1 0 0", "--json")
     result = json.loads(r.stdout)
     assert r.returncode == 0 and result["self_collisions"] == [] and result["self_clearance_m"] > 0
+
+
+def test_the_top_of_each_primitive_kind_is_where_mujoco_finds_it():
+    """Primitive.top (where a scene object's top is): MuJoCo's distance from the tilted primitive
+    to a wide slab whose underside is at 0.3 m is 0.3 m less that top."""
+    from lfo_base.mj import import_mujoco
+    from lfo_base.poses import quaternion_wxyz
+
+    mujoco = import_mujoco()
+    tilted = make_pose(rotation=Rotation.from_euler("xyz", [0.4, -0.7, 0.2]).as_matrix(), translation=[0.1, 0.0, 0.05])
+    shapes = [("box", (0.03, 0.02, 0.01)), ("sphere", (0.02,)), ("cylinder", (0.02, 0.05)), ("capsule", (0.01, 0.04))]
+    for kind, size in shapes + [("ellipsoid", (0.03, 0.02, 0.01))]:
+        spec = mujoco.MjSpec()
+        spec.worldbody.add_geom(
+            type=getattr(mujoco.mjtGeom, f"mjGEOM_{kind.upper()}"),
+            size=[*size, 0.0, 0.0][:3],
+            pos=tilted.translation.tolist(),
+            quat=quaternion_wxyz(tilted).tolist(),
+        )
+        spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[1.0, 1.0, 0.01], pos=[0.0, 0.0, 0.31])
+        model = spec.compile()
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        gap = mujoco.mj_geomDistance(model, data, 0, 1, 1.0, None)
+        assert Primitive(kind, size, tilted).top() == pytest.approx(0.3 - gap, abs=2e-4), kind

@@ -27,7 +27,7 @@ from lfo.affordance import AffordanceDB
 from lfo.skill.export import export, joint_trajectories, to_moveit, write_rosbag
 from lfo.skill.record import Skill
 from lfo.skill.ros import GRASP, JOINT_TRAJECTORY, build_message, serialize
-from lfo.skill.scene import default_scene
+from lfo.skill.scene import parse_scene
 from lfo.skill.teach import Teacher
 from lfo_base.errors import InputError
 from robots.model import load_robot
@@ -38,17 +38,21 @@ DEMONSTRATIONS = {"panda": ("apple", "power_sphere"), "ur5_allegro": ("pear", "s
 INSTRUCTIONS = (
     "Pick up the {o}",
     "Grasp the {o}",
-    "Bring the {o} over",
+    "Bring the {o} to the bowl",
     "Put the {o} on the plate",
     "Could you put the {o} in the bowl?",
     "Pick up the {o} and put it on the plate",
     "Rotate the {o}",
-    "Pour from the {o}",
+    "Pour the {o} into the bowl",
     "Wipe the table with the {o}",
     "Open the {o}",
     "Take the {o} with your left hand",
-    "Frobnicate the {o}",
+    "Pick up the {o}, then put it in the box",  # a destination the scene does not hold
 )
+SCENE = {  # the default scene's object, with a plate and a bowl to put things on
+    "pose": [0.5, 0.05, 0.0],
+    "objects": [{"name": "plate", "pose": [0.40, -0.33, 0.0]}, {"name": "bowl", "object": "metal_bowl", "pose": [0.35, 0.25, 0.0]}],
+}
 
 
 def vendored_typestore(ros: int):
@@ -80,11 +84,12 @@ class KinematicTeacher(Teacher):
 @pytest.fixture(scope="module")
 def records():
     teacher = KinematicTeacher(AffordanceDB.shipped())
+    scene = parse_scene(SCENE, "scene")
     out = {}
     for robot, (obj, grasp_type) in DEMONSTRATIONS.items():
         for text in INSTRUCTIONS:
             instruction = text.format(o=obj)
-            out[robot, instruction] = teacher.teach(None, instruction, robot, default_scene(), grasp_type=grasp_type).record
+            out[robot, instruction] = teacher.teach(None, instruction, robot, scene, grasp_type=grasp_type).record
     return out
 
 

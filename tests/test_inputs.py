@@ -272,7 +272,7 @@ def _namespace() -> dict:
         lfo.recognition.recognizer: ("Recognizer",),
         lfo.skill.export: ("export",),
         lfo.skill.record: ("load_record",),
-        lfo.skill.scene: ("load_scene", "default_scene"),
+        lfo.skill.scene: ("load_scene", "default_scene", "parse_scene"),
         lfo.skill.teach: ("Teacher",),
         lfo.skill.render: ("render_record",),
         lfo.synth.run: ("render_set",),

@@ -50,6 +50,12 @@ def register(commands) -> None:
         action="store_true",
         help="feasible once reached and collision-free, without executing the plan in MuJoCo physics (faster)",
     )
+    p.add_argument(
+        "--partial",
+        action="store_true",
+        help="when the instruction's clauses cannot all be planned, write the longest feasible prefix "
+        "of them (then a lift), flagged 'partial' (exit 4 all the same)",
+    )
     p.set_defaults(run=run_teach)
 
     p = commands.add_parser("export", help="export a skill record to ITES, tasqsym, MoveIt or a ROS 2 bag")
@@ -141,6 +147,7 @@ def run_teach(args) -> int:
         grasp_type=args.grasp_type,
         timings=args.timings,
         physics=not args.no_physics,
+        partial=args.partial,
     )
     if args.output:
         save_record(result.record, args.output)
@@ -150,7 +157,8 @@ def run_teach(args) -> int:
         print("\n".join(summary_lines(result)))
         if args.output:
             print(f"wrote {args.output}")
-    return 0 if result.feasible else 4
+    complete = result.feasible and all(c.planned for c in result.record.clauses)
+    return 0 if complete else 4
 
 
 def _batch_items(source: str, robot: str, limit: int | None) -> list[dict]:

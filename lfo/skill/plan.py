@@ -43,6 +43,18 @@ TASK_SKILLS = {  # the steps between GRASP and RELEASE; pour is a ROTATE about a
 }
 
 
+@dataclass(frozen=True)
+class Goal:
+    """One clause to carry out after the grasp: its LfO task and, for bring, place and pour,
+    where the object goes (m, base frame; None: the scene's destination or default spot)."""
+
+    task: str
+    destination: np.ndarray | None = None
+
+
+ENDS_HOLD = ("place", "release")  # tasks after which the hand no longer holds the object
+
+
 @dataclass
 class Waypoint:
     name: str
@@ -93,70 +105,24 @@ def _at(pose: pin.SE3, position) -> pin.SE3:
 
 
 def manipulation(
-    task: str, candidate: GraspCandidate, obj_position: np.ndarray, destination: np.ndarray, base_position: np.ndarray
+    goals: list[Goal], candidate: GraspCandidate, obj_position: np.ndarray, destination: np.ndarray, base_position: np.ndarray
 ) -> list[PlannedStep]:
-    """The steps after GRASP for ``task`` (LfO task names), ending with RELEASE; positions in m."""
+    """The steps after GRASP for the ``goals`` in order (one PICK at most), ending with RELEASE;
+    ``destination`` stands in where a goal names none (m)."""
     grasp, a = candidate.pose, candidate.approach
     p = grasp.translation
     toward = obj_position[:2] - base_position[:2]
     toward = np.append(toward / (np.linalg.norm(toward) or 1.0), 0.0)
     side = np.cross(UP, toward)
-    offset = p - obj_position
+    offset = p - obj_position  # the hand's position relative to the object's frame, while upright
     steps: list[PlannedStep] = []
     held = grasp
-    for skill in TASK_SKILLS[task]:
-        if skill is Skill.PICK:
-            held = _at(grasp, p + LIFT * UP)
-            steps.append(
-                PlannedStep(
-                    skill, {"detach_direction": UP.tolist(), "distance_m": LIFT}, [Waypoint("lift", held, "closed")]
-                )
-            )
-        elif skill is Skill.BRING:
-            held = _at(grasp, destination + offset + LIFT * UP)
-            steps.append(PlannedStep(skill, {"destination_m": destination.tolist()}, [Waypoint("carry", held, "closed")]))
-        elif skill is Skill.PLACE:
-            above, held = _at(grasp, destination + offset + LIFT * UP), _at(grasp, destination + offset)
-            steps.append(
-                PlannedStep(
-                    skill,
-                    {"attach_direction": (-UP).tolist(), "destination_m": destination.tolist()},
-                    [Waypoint("above destination", above, "closed"), Waypoint("lower", held, "closed")],
-                )
-            )
-        elif skill is Skill.ROTATE:
-            pour = task == "pour"
-            axis = side if pour else UP
-            centre = obj_position + LIFT * UP
-            angles = (math.radians(45), math.radians(90))
-            name = "pour" if pour else "rotate"
-            wps = [
-                Waypoint(f"{name} {math.degrees(angle):.0f} deg", _turned(held, axis, centre, angle), "closed")
-                for angle in angles
-            ]
-            params = {
-                "rotation_axis": axis.tolist(),
-                "rotation_center_m": centre.tolist(),
-                "angle_rad": angles[-1],
-                "pour": pour,
-            }
-            steps.append(PlannedStep(skill, params, wps))
-            held = wps[-1].pose
-            if pour:  # upright again before letting go
-                held = _at(grasp, p + LIFT * UP)
-                wps.append(Waypoint("upright", held, "closed"))
-        elif skill is Skill.WIPE:
-            wps = [
-                Waypoint("wipe +", _at(grasp, p + WIPE_STROKE * side), "closed"),
-                Waypoint("wipe -", _at(grasp, p - WIPE_STROKE * side), "closed"),
-                Waypoint("wipe end", grasp, "closed"),
-            ]
-            steps.append(PlannedStep(skill, {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
-        elif skill is Skill.OPEN:
-            held = _at(grasp, p - LIFT * a)
-            steps.append(
-                PlannedStep(skill, {"detach_direction": (-a).tolist(), "distance_m": LIFT}, [Waypoint("pull", held, "closed")])
-            )
+    for goal in goals:
+        where = destination if goal.destination is None else np.asarray(goal.destination, dtype=float)
+        for skill in TASK_SKILLS[goal.task]:
+            if skill is Skill.PICK and any(s.skill is Skill.PICK for s in steps):
+                continue  # already lifted
+            held = _add_step(steps, skill, goal.task, held, grasp, a, p, offset, side, where)
     depart = -(held.rotation @ grasp.rotation.T @ a)  # back the way the hand came, turned with the hand
     steps.append(
         PlannedStep(
@@ -171,19 +137,77 @@ def manipulation(
     return steps
 
 
+def _add_step(steps, skill, task, held, grasp, a, p, offset, side, destination) -> pin.SE3:
+    """Append ``skill``'s step from where the hand is (``held``); the hand's pose after it."""
+    if skill is Skill.PICK:
+        held = _at(grasp, p + LIFT * UP)
+        steps.append(
+            PlannedStep(skill, {"detach_direction": UP.tolist(), "distance_m": LIFT}, [Waypoint("lift", held, "closed")])
+        )
+    elif skill is Skill.BRING:
+        held = _at(grasp, destination + offset + LIFT * UP)
+        steps.append(PlannedStep(skill, {"destination_m": destination.tolist()}, [Waypoint("carry", held, "closed")]))
+    elif skill is Skill.PLACE:
+        above, held = _at(grasp, destination + offset + LIFT * UP), _at(grasp, destination + offset)
+        steps.append(
+            PlannedStep(
+                skill,
+                {"attach_direction": (-UP).tolist(), "destination_m": destination.tolist()},
+                [Waypoint("above destination", above, "closed"), Waypoint("lower", held, "closed")],
+            )
+        )
+    elif skill is Skill.ROTATE:
+        held = _rotate(steps, task == "pour", held, grasp, offset, side)
+    elif skill is Skill.WIPE:
+        wps = [
+            Waypoint("wipe +", _at(grasp, p + WIPE_STROKE * side), "closed"),
+            Waypoint("wipe -", _at(grasp, p - WIPE_STROKE * side), "closed"),
+            Waypoint("wipe end", grasp, "closed"),
+        ]
+        steps.append(PlannedStep(skill, {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
+        held = grasp
+    elif skill is Skill.OPEN:
+        held = _at(grasp, p - LIFT * a)
+        steps.append(
+            PlannedStep(skill, {"detach_direction": (-a).tolist(), "distance_m": LIFT}, [Waypoint("pull", held, "closed")])
+        )
+    return held
+
+
+def _rotate(steps, pour: bool, held: pin.SE3, grasp: pin.SE3, offset: np.ndarray, side: np.ndarray) -> pin.SE3:
+    """A ROTATE step about the held object's frame: upright 90 degrees about the vertical, or a pour
+    (90 degrees about the horizontal ``side``, then upright again)."""
+    axis = side if pour else UP
+    upright = _at(grasp, held.translation)
+    centre = held.translation - offset  # the object's frame, held upright
+    angles = (math.radians(45), math.radians(90))
+    name = "pour" if pour else "rotate"
+    wps = [
+        Waypoint(f"{name} {math.degrees(angle):.0f} deg", _turned(upright, axis, centre, angle), "closed")
+        for angle in angles
+    ]
+    params = {"rotation_axis": axis.tolist(), "rotation_center_m": centre.tolist(), "angle_rad": angles[-1], "pour": pour}
+    steps.append(PlannedStep(Skill.ROTATE, params, wps))
+    if pour:  # upright again before letting go
+        wps.append(Waypoint("upright", upright, "closed"))
+        return upright
+    return wps[-1].pose
+
+
 def plan_skill(
     robot,
     hand_map,
     obj,
     scene,
     grasp_type: str,
-    task: str,
+    task: str | list[Goal],
     *,
     backend: str = "pinocchio",
     max_candidates: int = 16,
     physics: bool = True,
 ) -> Plan:
-    """Plan GRASP + the task's manipulation + RELEASE for ``obj`` placed as in ``scene``.
+    """Plan GRASP + the manipulation of ``task`` (one LfO task, or the goals of an
+    instruction's clauses in order) + RELEASE for ``obj`` placed as in ``scene``.
 
     A candidate is kept when every waypoint is reached, every motion is collision-free (see
     :func:`_execute`) and, with ``physics``, its execution in MuJoCo physics succeeds (see
@@ -196,8 +220,11 @@ def plan_skill(
             f"grasp map {hand_map.source}: its hand frame is not robot {robot.name!r}'s tool frame "
             f"{robot.spec.tool_frame!r} (load it with grasp_map.hand_map.hand_map_for)"
         )
-    if task not in TASK_SKILLS:
-        raise InputError(f"unknown task {task!r} (known: {', '.join(TASK_SKILLS)})")
+    goals = [Goal(task)] if isinstance(task, str) else list(task) or [Goal("grasp")]
+    for goal in goals:
+        if goal.task not in TASK_SKILLS:
+            raise InputError(f"unknown task {goal.task!r} (known: {', '.join(TASK_SKILLS)})")
+    task = goals[0].task
     grasp = hand_map[grasp_type]
     base = np.zeros(3)
     candidates = grasp_candidates(obj, grasp, frame, scene.pose, base_position=base, table_height=scene.table_height)
@@ -222,7 +249,7 @@ def plan_skill(
         # A pinch may hold the object nearer the fingertips where the hand or the fingertips would touch.
         for back in BACK_OFF if grasp.contact == "pads" else (0.0,):
             trial = _backed_off(candidate, back)
-            steps = [_grasp_step(trial)] + manipulation(task, trial, scene.pose.translation, destination, base)
+            steps = [_grasp_step(trial)] + manipulation(goals, trial, scene.pose.translation, destination, base)
             failure, where = _execute(robot, world, candidate.rank, steps, hand_open, hand_closed, backend)
             if failure is None:
                 _time(robot, steps)

@@ -237,6 +237,7 @@ class ActionRecord(FileModel):
     object: StrictStr | None
     destination: StrictStr | None = None
     source: StrictStr | None = None
+    others: list[StrictStr] = []
 
 
 class ParseRecord(FileModel):
@@ -302,6 +303,27 @@ class ObjectRecord(FileModel):
     table_height_m: Number
 
 
+class SceneObjectRecord(FileModel):
+    """Another object of the scene: what the instruction may call it, its catalog stand-in, its pose."""
+
+    name: Name
+    key: Name
+    pose: PoseRecord  # its frame (the bottom of the stand-in) in the robot base frame
+
+
+class ClauseRecord(FileModel):
+    """One verb clause of the instruction and what became of it: planned, or not and why."""
+
+    verb: StrictStr | None
+    task: Task
+    object: StrictStr | None
+    destination: StrictStr | None = None  # as said ("the plate")
+    destination_m: Vec3 | None = None  # where the object was planned to go (m, base frame)
+    destination_from: Literal["scene object", "scene destination", "default spot"] | None = None
+    planned: StrictBool
+    reason: StrictStr | None = None  # why not (or how, for an unknown verb)
+
+
 class RejectedCandidate(FileModel):
     rank: Count
     candidate: StrictStr
@@ -359,6 +381,8 @@ class SkillRecord(FileModel):
     recognition: Recognition
     robot: RobotRecord
     object: ObjectRecord
+    scene_objects: list[SceneObjectRecord] = []
+    clauses: list[ClauseRecord] = []  # every clause of the instruction, planned or not
     feasible: StrictBool
     flags: list[StrictStr] = []
     rejected_candidates: list[RejectedCandidate] = []
@@ -458,11 +482,14 @@ def record_object(record: SkillRecord):
 
 def record_scene(record: SkillRecord):
     """The record's scene: the object's pose and table, and the destination of a PLACE or BRING."""
-    from lfo.skill.scene import Scene
+    from lfo.skill.scene import Scene, SceneObject
 
     carry = record.first(Skill.PLACE) or record.first(Skill.BRING)
     destination = None if carry is None else np.asarray(carry.destination_m, dtype=float)
-    return Scene(record.object.key, record.object.pose.se3(), record.object.table_height_m, destination=destination)
+    others = tuple(SceneObject(o.name, o.key, o.pose.se3()) for o in record.scene_objects)
+    return Scene(
+        record.object.key, record.object.pose.se3(), record.object.table_height_m, destination=destination, objects=others
+    )
 
 
 def json_schema() -> dict:

@@ -37,9 +37,10 @@ def scene_camera(mujoco, object_position, table_height: float):
 
 
 class RobotRenderer:
-    """Pictures of ``robot`` with ``obj`` (its pose given per picture) on a table at ``table_height``."""
+    """Pictures of ``robot`` with ``obj`` (its pose given per picture) on a table at ``table_height``,
+    among the scene's other objects (:class:`lfo.skill.scene.SceneObject`, drawn grey)."""
 
-    def __init__(self, robot, obj, object_pose: pin.SE3, table_height: float, size: int = 320):
+    def __init__(self, robot, obj, object_pose: pin.SE3, table_height: float, size: int = 320, others=()):
         from lfo_base.gl import select_backend
 
         select_backend()
@@ -70,6 +71,7 @@ class RobotRenderer:
             contype=0,
             conaffinity=0,
         )
+        _add_scene_objects(world, others, mujoco)
         body = world.add_body(name="lfo_object", mocap=True)
         for part in obj.parts:
             kind, kwargs = _geom(part, mujoco)
@@ -111,6 +113,16 @@ class RobotRenderer:
         self.renderer.close()
 
 
+def _add_scene_objects(world, others, mujoco) -> None:
+    from grasp_map.catalog import default_catalog
+
+    for other in others:
+        body = world.add_body(pos=other.pose.translation.tolist(), quat=quaternion_wxyz(other.pose).tolist())
+        for part in default_catalog()[other.key].parts:
+            kind, kwargs = _geom(part, mujoco)
+            body.add_geom(type=kind, contype=0, conaffinity=0, rgba=[0.75, 0.75, 0.7, part.alpha], **kwargs)
+
+
 def _geom(part, mujoco):
     size, placement = part.placement()
     kind = getattr(mujoco.mjtGeom, f"mjGEOM_{part.kind.upper()}")
@@ -128,7 +140,7 @@ def render_record(record: SkillRecord, out, size: int = 320, *, record_path=None
 
     from PIL import Image, ImageDraw
 
-    from lfo.skill.record import record_object, record_robot
+    from lfo.skill.record import record_object, record_robot, record_scene
     from lfo_base.atomic import write_atomic
     from lfo_base.errors import InputError
 
@@ -139,7 +151,10 @@ def render_record(record: SkillRecord, out, size: int = 320, *, record_path=None
     select_backend()  # before the physics check imports MuJoCo: it reads MUJOCO_GL once
     robot = record_robot(record, record_path, warn)
     panels = _panels(record, robot) if record.feasible else _failure_panel(record, robot)
-    renderer = RobotRenderer(robot, record_object(record), record.object.pose.se3(), record.object.table_height_m, size)
+    others = record_scene(record).objects
+    renderer = RobotRenderer(
+        robot, record_object(record), record.object.pose.se3(), record.object.table_height_m, size, others
+    )
     try:
         images = []
         for label, q, object_pose, highlight in panels:

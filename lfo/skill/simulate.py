@@ -26,7 +26,7 @@ import pinocchio as pin
 from lfo.skill.record import Skill, SkillRecord
 from lfo.skill.render import add_light, scene_camera
 from lfo.skill.timing import DWELL
-from lfo.skill.world import OBJECT, TABLE, object_primitives, table_obstacle
+from lfo.skill.world import OBJECT, TABLE, object_primitives, scene_obstacles, table_obstacle
 from lfo_base.mj import import_mujoco
 from lfo_base.poses import quaternion_wxyz
 
@@ -108,7 +108,8 @@ class PhysicsScene:
         self.qpos_of, self.q_of = qpos_indices(robot, joint_addresses(self.model, robot.spec, prefix))
         self.object_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, OBJECT)
         self.tool_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, mujoco_body(spec, robot.spec.tool_frame, prefix))
-        self.owner = _owners(self.model, prefix, mujoco)
+        self.supports = frozenset({TABLE, *(o.name for o in scene.objects)})  # what the object may rest on
+        self.owner = _owners(self.model, prefix, mujoco, self.supports)
         self.contact_links = contact_links
 
     def _add_actuators(self, spec, robot, prefix: str, efforts: dict[str, float], mujoco) -> None:
@@ -128,18 +129,18 @@ class PhysicsScene:
             actuator.forcerange = [-limit, limit]
 
     def _add_table_and_object(self, spec, obj, scene, mujoco) -> None:
-        table = table_obstacle(scene)
-        for primitive in table.primitives:
-            pose = table.pose * primitive.pose
-            spec.worldbody.add_geom(
-                name=TABLE,
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=list(primitive.size),
-                pos=pose.translation.tolist(),
-                quat=quaternion_wxyz(pose).tolist(),
-                friction=[FRICTION, 0.005, 0.0001],
-                rgba=[0.55, 0.42, 0.3, 1.0],
-            )
+        for fixed in (table_obstacle(scene), *scene_obstacles(scene)):  # the table, and the scene's other objects
+            for i, primitive in enumerate(fixed.primitives):
+                pose = fixed.pose * primitive.pose
+                spec.worldbody.add_geom(
+                    name=TABLE if fixed.name == TABLE else f"{fixed.name}/{i}",
+                    type=getattr(mujoco.mjtGeom, f"mjGEOM_{primitive.kind.upper()}"),
+                    size=[*primitive.size, 0.0, 0.0][:3],
+                    pos=pose.translation.tolist(),
+                    quat=quaternion_wxyz(pose).tolist(),
+                    friction=[FRICTION, 0.005, 0.0001],
+                    rgba=[0.55, 0.42, 0.3, 1.0] if fixed.name == TABLE else [0.75, 0.75, 0.7, 1.0],
+                )
         add_light(spec.worldbody)
         body = spec.worldbody.add_body(
             name=OBJECT, pos=scene.pose.translation.tolist(), quat=quaternion_wxyz(scene.pose).tolist()
@@ -387,6 +388,8 @@ class _Run:
             self._watch(0.2)
             self.quality = grasp_quality(p)
             checks["contact_links"] = len(self.quality["links"])
+            # how far closing the hand pushed the object: what a carry to a destination misses by
+            checks["pushed_by_grasp_m"] = round(float(np.linalg.norm(p.object_pose().translation - self.start.translation)), 4)
             if not checks["contact_links"]:
                 problem = "the hand closed without touching the object"
             return True, StepOutcome(kind.value, problem is None, checks, problem)
@@ -422,14 +425,14 @@ class _Run:
         for _ in range(max(1, round(seconds / TIMESTEP))):
             p._mj.mj_step(p.model, p.data)
             for a, b, dist in p.contacts():
-                if {a, b} <= {OBJECT, TABLE}:
-                    continue  # the object on the table (or dropped on it) is not the robot's doing
+                pair = {a, b}
+                if OBJECT in pair and pair - {OBJECT} <= p.supports:
+                    continue  # the object on the table or a scene object (or dropped there) is not the robot's doing
                 if -dist > self.penetration:
                     self.penetration, self.deepest = -dist, f"{a} and {b} at {p.data.time:.2f} s"
-                pair = {a, b}
-                if OBJECT in pair and not (pair - {OBJECT}) <= p.contact_links | {TABLE}:
+                if OBJECT in pair and not (pair - {OBJECT}) <= p.contact_links | p.supports:
                     self.unexpected.add(" and ".join(sorted(pair)))
-                elif TABLE in pair and OBJECT not in pair and dist < -0.001:
+                elif pair & p.supports and OBJECT not in pair and dist < -0.001:
                     self.unexpected.add(" and ".join(sorted(pair)))
 
 
@@ -488,14 +491,15 @@ def _joint(spec, name: str, prefix: str) -> str:
     return name if spec.joint(name) is not None else prefix + name
 
 
-def _owners(model, prefix: str, mujoco) -> np.ndarray:
-    """The owner (link without the hand prefix, ``object`` or ``table``) of every geom."""
+def _owners(model, prefix: str, mujoco, supports: frozenset[str]) -> np.ndarray:
+    """The owner (link without the hand prefix, ``object``, ``table`` or a scene object) of every geom."""
     from robots.model import geom_links
 
     owners = []
     for g, link in enumerate(geom_links(model, prefix)):
         name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
-        owners.append(TABLE if name == TABLE else OBJECT if name.startswith(OBJECT + "/") else link)
+        owner = name.split("/")[0] if "/" in name else name
+        owners.append(owner if owner in supports or owner == OBJECT else link)
     return np.array(owners, dtype=object)
 
 

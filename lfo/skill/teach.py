@@ -66,19 +66,21 @@ class Teacher:
         grasp_type: str | None = None,
         timings: bool = False,
         physics: bool = True,
+        partial: bool = False,
     ) -> Teaching:
-        """Parse, recognise (unless ``grasp_type`` is given), plan and build the record.
+        """Parse, recognise (unless ``grasp_type`` is given), plan every clause and build the record.
 
         ``robot_name`` is a shipped robot's name or a robot file. With ``timings`` the record
         keeps the seconds of each stage and of every IK solve (they differ from run to run).
         Without ``physics`` a plan is feasible when it is reached and collision-free, without
-        its execution in MuJoCo physics.
+        its execution in MuJoCo physics. With ``partial``, an instruction whose clauses cannot
+        all be planned gets the longest feasible prefix of them (then a lift), flagged.
         """
         from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
         from lfo.recognition.images import load_image
         from lfo.recognition.recognize import fuse_one
-        from lfo.skill.plan import plan_skill
+        from lfo.skill.clauses import clause_goals
         from robots.model import load_robot
 
         clock = Timings()
@@ -109,10 +111,12 @@ class Teacher:
         obj = _object_for(result.match, object_name, scene, flags)
         if parsed.laterality == "left":
             flags.append("the instruction asks for the left hand; the sample robots have one (right) hand")
+        goals, clauses, clause_flags = clause_goals(parsed, scene, self.db, obj.key)
+        flags += clause_flags
         robot = load_robot(robot_name)
         hand_map = hand_map_for(robot)
         t = time.perf_counter()
-        plan = plan_skill(robot, hand_map, obj, scene, chosen, parsed.task, backend=self.backend, physics=physics)
+        plan = _plan_clauses(robot, hand_map, obj, scene, chosen, goals, clauses, self.backend, physics, partial)
         clock.planning = time.perf_counter() - t
         plan.flags = flags + plan.flags
         record = build_record(
@@ -126,9 +130,52 @@ class Teacher:
             obj=obj,
             scene=scene,
             taxonomy=self.db.taxonomy,
+            clauses=clauses,
             timings=clock.as_dict() if timings else None,
         )
         return Teaching(record, chosen, float(result.posterior[chosen]), clock)
+
+
+def _plan_clauses(robot, hand_map, obj, scene, grasp_type, goals, clauses, backend, physics, partial):
+    """The plan of every goal; when it fails, the clauses say why, and with ``partial`` the longest
+    prefix of the goals that plans (then a lift) is taken instead, flagged."""
+    from lfo.skill.plan import Goal, plan_skill
+
+    def plan(these):
+        return plan_skill(robot, hand_map, obj, scene, grasp_type, these, backend=backend, physics=physics)
+
+    full = plan(goals)
+    if full.feasible:
+        return full
+    why = full.rejected[-1]["reason"] if full.rejected else "no grasp candidate"
+    planned = [c for c in clauses if c.planned]
+    for c in planned:
+        c.planned, c.reason = False, f"the plan failed: {why}"
+    if not partial:
+        return full
+    for keep in range(len(goals) - 1, -1, -1):
+        prefix = plan(goals[:keep] + [Goal("pick")])
+        if prefix.feasible:
+            done = _clauses_in(goals[:keep], planned)
+            for c in planned[:done]:
+                c.planned, c.reason = True, None
+            prefix.flags.append(
+                f"partial: only the feasible prefix was planned ({done} of {len(planned)} clauses, then a lift); "
+                f"the whole instruction failed: {why}"
+            )
+            return prefix
+    return full
+
+
+def _clauses_in(goals, planned) -> int:
+    """How many of the planned clauses the goals cover (a pour into a place is two goals)."""
+    count, i = 0, 0
+    for clause in planned:
+        need = 2 if clause.task == "pour" and clause.destination_m is not None else 1
+        if i + need > len(goals):
+            break
+        count, i = count + 1, i + need
+    return count
 
 
 def _object_for(match, object_name: str | None, scene, flags: list[str]) -> ObjectSpec:
@@ -237,7 +284,7 @@ def _rounded_probabilities(recognition: dict) -> dict:
 
 
 def build_record(
-    *, instruction, parse, image, recognition, robot, hand, plan, obj, scene, taxonomy, timings=None
+    *, instruction, parse, image, recognition, robot, hand, plan, obj, scene, taxonomy, clauses=(), timings=None
 ) -> SkillRecord:
     """The typed record of one planned demonstration; ``timings`` (s per stage) only when asked for."""
     from lfo.skill.record import validate
@@ -280,6 +327,8 @@ def build_record(
             "pose": PoseRecord.of(scene.pose),
             "table_height_m": float(scene.table_height),
         },
+        "scene_objects": [{"name": o.name, "key": o.key, "pose": PoseRecord.of(o.pose)} for o in scene.objects],
+        "clauses": [c.to_dict() for c in clauses],
         "feasible": bool(plan.feasible),
         "flags": list(plan.flags) + list(recognition.get("flags", [])),
         "rejected_candidates": plan.rejected,

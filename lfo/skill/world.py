@@ -1,7 +1,8 @@
 """The scene as collision obstacles, and the checks of each phase of a skill.
 
 The table is drawn and checked as a box of :data:`TABLE_HALF` half sizes whose top is the
-scene's table height, centred under the object. Before the grasp nothing may touch the
+scene's table height, centred under the object; the scene's other objects stand where it
+puts them, and the robot must clear them throughout. Before the grasp nothing may touch the
 object; from the grasp on the hand's contact links may (and the hand's own links may press
 on each other, as fingers closing on an object do), and the object rides with the hand
 until it is released where the hand let go of it.
@@ -27,6 +28,14 @@ def table_obstacle(scene) -> Obstacle:
     return Obstacle(TABLE, (box,), make_pose(translation=[x, y, scene.table_height]))
 
 
+def scene_obstacles(scene) -> list[Obstacle]:
+    """The scene's other objects (its ``objects``), fixed where they stand."""
+    from grasp_map.catalog import default_catalog
+
+    catalog = default_catalog()
+    return [Obstacle(o.name, object_primitives(catalog[o.key]), o.pose) for o in scene.objects]
+
+
 def object_primitives(obj) -> tuple[Primitive, ...]:
     """The catalog stand-in's parts that collide, as primitives in the object frame."""
     parts = [p for p in obj.parts if p.collide]
@@ -42,7 +51,7 @@ class SkillWorld:
     def __init__(self, robot, hand_map, obj, scene):
         self.robot, self.scene = robot, scene
         obstacle = Obstacle(OBJECT, object_primitives(obj), scene.pose, movable=True)
-        self.world = CollisionWorld(robot, [table_obstacle(scene), obstacle])
+        self.world = CollisionWorld(robot, [table_obstacle(scene), obstacle, *scene_obstacles(scene)])
         links = set(self.world.links)
         self.contact_links = sorted(set(hand_map.contact_links) & links) or _moved_by_hand(robot, links, robot.spec.hand_joints)
         self._holding = [(link, OBJECT) for link in self.contact_links]

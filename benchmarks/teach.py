@@ -90,7 +90,7 @@ def main() -> None:
             )
             wall = time.perf_counter() - start
             summary = json.loads(done.stdout)
-            print(f"  {workers} worker(s): {wall:6.1f} s, {summary['done'] / wall:5.2f} demonstrations/s")
+            print(f"  {workers} worker(s): {wall:6.1f} s, {(summary['done'] + summary['infeasible']) / wall:5.2f} demonstrations/s")
 
 
 if __name__ == "__main__":

@@ -108,10 +108,10 @@ def test_teach_batch_killed_resumes_and_reports_what_it_redid(tmp_path, demo_ima
     for path in done:
         load_record(path)  # every record on disk is complete
     summary = json.loads(_finish(*batch))
-    assert summary["total"] == 16 and summary["done"] + summary["failed"] == 16
-    assert summary["redone"] == 16 - len(done)
+    assert summary["total"] == 16 and summary["done"] + summary["infeasible"] + summary["failed"] == 16
+    assert summary["taught_now"] == 16 - len(done) and summary["reused"] == len(done)
     assert sum(1 for item in summary["items"] if item.get("skipped")) == len(done)
-    assert len(list(out.glob("*.yaml"))) == summary["done"]
+    assert len(list(out.glob("*.yaml"))) == summary["done"] + summary["infeasible"]
 
 
 def test_experiment_killed_during_training_resumes_from_its_finished_stages(tmp_path):

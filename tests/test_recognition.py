@@ -172,6 +172,17 @@ def test_cli_train_and_recognize(tmp_path):
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert len(d["results"]) == 18 and len(d["skipped"]) == 1
+    r = run_lfo("recognize", "--image", str(root / "train"), "--object", "apple", "--model", str(model))
+    assert r.returncode == 0 and r.stdout.strip().endswith("19 images: 18 recognised, 1 skipped (unreadable)")
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    for name in ("a.png", "b.jpg"):
+        (broken / name).write_text("not an image")
+    r = run_lfo("recognize", "--image", str(broken), "--model", str(model), "--json")
+    d = json.loads(r.stdout)
+    assert r.returncode == 2 and d["results"] == [] and len(d["skipped"]) == 2
+    r = run_lfo("recognize", "--image", str(broken), "--model", str(model))
+    assert r.returncode == 2 and r.stdout.strip().endswith("2 skipped (unreadable); every image failed")
     r = run_lfo("recognize", "--image", str(tmp_path / "nothing.jpg"), "--model", str(model))
     assert r.returncode == 3 and "does not exist" in r.stderr
     r = run_lfo("recognize", "--image", str(image), "--model", str(root / "train" / "Tripod" / "broken_0.png"))

@@ -238,15 +238,30 @@ def test_cli_teach_batch_survives_a_corrupt_image_and_resumes(tmp_path, image):
         w.writerow([image, "Pick up the apple"])
         w.writerow([str(broken), "Pick up the mug"])
         w.writerow([image, "Put the banana on the plate"])
+        w.writerow([image, ""])  # an empty instruction is a failed row, never "Pick up the object"
+        w.writerow([image, "Pick up the pitcher"])  # its handle faces away: written, flagged infeasible
     out = tmp_path / "out"
-    r = run_lfo("teach", "--batch", str(manifest), "-o", str(out), "--json")
+    r = run_lfo("teach", "--batch", str(manifest), "-o", str(out), "--json", "--timings")
     assert r.returncode == 0, r.stderr
     summary = json.loads(r.stdout)
-    assert (summary["done"], summary["failed"]) == (2, 1)
-    assert "not an image" in summary["items"][1]["error"]
-    r = run_lfo("teach", "--batch", str(manifest), "-o", str(out), "--json")
-    again = json.loads(r.stdout)
-    assert again["redone"] == 1 and [i.get("skipped", False) for i in again["items"]] == [True, False, True]
+    statuses = [i["status"] for i in summary["items"]]
+    assert statuses == ["done", "failed", "done", "failed", "infeasible"], summary["items"]
+    assert (summary["done"], summary["infeasible"], summary["failed"], summary["total"]) == (2, 1, 2, 5)
+    assert "not an image" in summary["items"][1]["error"] and "instruction is empty" in summary["items"][3]["error"]
+    assert summary["items"][4]["reason"] and not summary["items"][4]["feasible"]
+    assert all(i["seconds"]["writing"] > 0 and i["seconds"]["planning"] > 0 for i in summary["items"] if "record" in i)
+    r = run_lfo("teach", "--batch", str(manifest), "-o", str(out), "--timings")
+    last = r.stdout.strip().splitlines()[-1]
+    assert "5 demonstrations: 2 done, 1 infeasible (record written, flagged), 2 failed (2 taught now, 3 reused)" in last
+    again = json.loads((out / "summary.json").read_text())
+    assert [i.get("skipped", False) for i in again["items"]] == [True, False, True, False, True]
+
+
+def test_cli_teach_batch_where_every_row_fails_exits_2(tmp_path):
+    manifest = tmp_path / "demos.csv"
+    manifest.write_text(f"image,instruction\n{tmp_path / 'gone.png'},Pick up the apple\n{tmp_path / 'gone.png'},\n")
+    r = run_lfo("teach", "--batch", str(manifest), "-o", str(tmp_path / "out"))
+    assert r.returncode == 2 and r.stdout.strip().endswith("every demonstration failed"), r.stdout
 
 
 def test_cli_check_map(tmp_path):

@@ -156,15 +156,19 @@ def _recognize_folder(recognizer, folder, db, object_name, args) -> int:
             results += [
                 fuse_one(recognizer, p, db, object_name, args.kind, str(n)) for p, n in zip(probs, names, strict=True)
             ]
+    code = 2 if not results else 0  # every image unreadable: the run failed
     if args.json:
         emit_json({"results": [r.to_dict() for r in results], "skipped": skipped})
-        return 0
-    print(
-        table(
-            ((r.image, r.grasp_type, max(r.posterior.values()), r.method) for r in results),
-            ("image", "grasp type", "p(g|i,o)", "method"),
+        return code
+    if results:
+        print(
+            table(
+                ((r.image, r.grasp_type, max(r.posterior.values()), r.method) for r in results),
+                ("image", "grasp type", "p(g|i,o)", "method"),
+            )
         )
-    )
     for s in skipped:
         print(f"lfo: skipped {s['image']}: {s['error']}", file=sys.stderr)
-    return 0
+    last = f"{folder}: {len(files)} images: {len(results)} recognised, {len(skipped)} skipped (unreadable)"
+    print(last + ("; every image failed" if not results else ""))
+    return code

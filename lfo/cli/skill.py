@@ -190,7 +190,10 @@ def _batch_items(source: str, robot: str, limit: int | None) -> list[dict]:
         if not image:
             raise InputError(f"{manifest}: line {n + 2} has no image/path column")
         image = image if os.path.isabs(image) else str(manifest.parent / image)
-        instruction = row.get("instruction") or f"Pick up the {row.get('object', 'object').replace('_', ' ')}"
+        if "instruction" in columns:  # an empty cell fails its row ("instruction is empty"); it is never made up
+            instruction = row.get("instruction") or ""
+        else:  # a synth folder's manifest: its object, picked up
+            instruction = f"Pick up the {row.get('object', 'object').replace('_', ' ')}"
         name = Path(image).stem if "object" not in row else f"{Path(image).parent.name}_{Path(image).stem}"
         items.append(
             {
@@ -216,18 +219,27 @@ def _init_batch(db_path, model):
 
 
 def _done(item: dict, record, target: str) -> dict:
-    """A batch summary row for a finished record."""
-    return {
+    """A batch summary row for a written record: ``done`` when every clause is planned and feasible,
+    ``infeasible`` when the record is written but flagged (why: its first rejection or clause)."""
+    complete = record.feasible and all(c.planned for c in record.clauses)
+    row = {
         "name": item["name"],
         "image": item["image"],
-        "status": "done",
+        "status": "done" if complete else "infeasible",
         "grasp_type": record.recognition.grasp_type,
         "feasible": record.feasible,
         "record": os.path.basename(target),
     }
+    if not complete:
+        reasons = [c.reason for c in record.clauses if not c.planned and c.reason]
+        reasons += [r.reason for r in record.rejected_candidates[-1:]]
+        row["reason"] = (reasons or ["no feasible grasp candidate"])[0]
+    return row
 
 
 def _teach_item(job):
+    import time
+
     from lfo.skill.record import save_record
     from lfo.skill.scene import default_scene, scene_from_pose
     from lfo_base.errors import LfoError
@@ -239,10 +251,11 @@ def _teach_item(job):
         result = _batch_teacher.teach(
             item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings
         )
+        start = time.perf_counter()
         save_record(result.record, target)
         row = _done(item, result.record, target)
         if timings:
-            row["seconds"] = result.timings.as_dict()
+            row["seconds"] = {**result.timings.as_dict(), "writing": round(time.perf_counter() - start, 6)}
         return row
     except LfoError as err:
         return {"name": item["name"], "image": item["image"], "status": "failed", "error": str(err)}
@@ -318,12 +331,12 @@ def _teach_batch(args) -> int:
                 bar.update(1)
     bar.close()
     ordered = [results[i["name"]] for i in items]
-    failed = [r for r in ordered if r["status"] == "failed"]
+    counts = {status: sum(r["status"] == status for r in ordered) for status in ("done", "infeasible", "failed")}
     summary = {
         "total": len(ordered),
-        "done": len(ordered) - len(failed),
-        "failed": len(failed),
-        "redone": len(todo),
+        **counts,
+        "taught_now": len(todo),
+        "reused": len(ordered) - len(todo),
         "unfinished_removed": unfinished,
         "items": ordered,
     }
@@ -331,16 +344,22 @@ def _teach_batch(args) -> int:
     if args.json:
         emit_json(summary)
     else:
-        print(
-            f"{args.output}: {summary['done']} of {summary['total']} demonstrations done "
-            f"({len(todo)} taught now, {summary['total'] - len(todo)} already there"
-            + (f", {unfinished} unfinished files of an interrupted run removed" if unfinished else "")
-            + f"), {len(failed)} failed; "
-            f"summary {summary_path}"
-        )
-        for r in failed[:10]:
+        for r in [r for r in ordered if r["status"] == "failed"][:10]:
             print(f"lfo: failed {r['name']}: {r['error']}", file=sys.stderr)
-    return 0
+        print(_batch_line(args.output, summary, summary_path))
+    return 2 if ordered and counts["failed"] == len(ordered) else 0
+
+
+def _batch_line(out: str, s: dict, summary_path: str) -> str:
+    """The last line of a batch: every demonstration is counted once, as done, infeasible or failed."""
+    unfinished = f", {s['unfinished_removed']} unfinished files of an interrupted run removed" if s["unfinished_removed"] else ""
+    line = (
+        f"{out}: {s['total']} demonstrations: {s['done']} done, {s['infeasible']} infeasible (record written, flagged), "
+        f"{s['failed']} failed ({s['taught_now']} taught now, {s['reused']} reused{unfinished}); summary {summary_path}"
+    )
+    if s["failed"] == s["total"] and s["total"]:
+        return line + "; every demonstration failed"
+    return line
 
 
 def run_export(args) -> int:

@@ -75,16 +75,13 @@ def to_ites(record: SkillRecord) -> dict:
     vector = _vector_param(record.frame)
     for skill in record.skills:
         start, end = _positions(skill)
-        if skill.skill is Skill.GRASP:  # the approach from where the hand starts: a PTG12, as in the pipeline
-            begin = _v(skill.start_pose.position) if skill.start_pose else _v(skill.pregrasp_pose.position)
-            pre = _v(skill.pregrasp_pose.position)
-            tasks.append(_ites_task("PTG12", side, {"start_position": vector(begin, "approach start (m)"), "end_position": vector(pre, "pre-grasp hand position (m)")}))
-            previous_end = pre
         start = previous_end or start
-        task = _ites_task(_ITES_TASK[skill.skill], side, _ites_parameters(record, skill, start, end, vector))
-        if skill.skill is Skill.GRASP:
-            task["prepre_grasp_position"]["value"] = tasks[-1]["start_position"]["value"]
-        tasks.append(task)
+        if skill.skill is Skill.GRASP:  # the approach from where the hand starts is a PTG12, as in the pipeline
+            start = _v((skill.start_pose or skill.pregrasp_pose).position)
+            pre = _v(skill.pregrasp_pose.position)
+            approach = {"start_position": vector(start, "approach start (m)"), "end_position": vector(pre, "pre-grasp (m)")}
+            tasks.append(_ites_task("PTG12", side, approach))
+        tasks.append(_ites_task(_ITES_TASK[skill.skill], side, _ites_parameters(record, skill, start, end, vector)))
         previous_end = end
     tasks.append({"_task": "END"})
     image = record.demonstration.image
@@ -109,13 +106,14 @@ def _ites_task(name: str, side: str, parameters: dict) -> dict:
 
 
 def _ites_parameters(record: SkillRecord, skill, start: list, end: list, vector) -> dict:
-    """The ITES parameters of one skill (start and end hand positions in m)."""
+    """The ITES parameters of one skill (start and end hand positions in m; a GRASP's start is
+    the previous task's, as the pipeline's task compiler fills ``prepre_grasp_position``)."""
     kind = skill.skill
     if kind is Skill.GRASP:
         pre = _v(skill.pregrasp_pose.position)
         return {
             "approach_direction": vector(_v(skill.approach_direction), "hand approach", [0, 0, 1]),
-            "prepre_grasp_position": vector(None, "where the hand was before the approach (m)"),
+            "prepre_grasp_position": vector(start, "where the hand was before the approach (m)"),
             "start_position": vector(pre, "pre-grasp hand position (m)"),
             "end_position": vector(_v(skill.grasp_pose.position), "grasp hand position (m)"),
             "grasp_type": _param(

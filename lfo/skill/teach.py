@@ -149,6 +149,7 @@ def _plan_clauses(robot, hand_map, obj, scene, grasp_type, goals, clauses, backe
         return full
     why = full.rejected[-1]["reason"] if full.rejected else "no grasp candidate"
     planned = [c for c in clauses if c.planned]
+    notes = [c.reason for c in planned]  # an unknown verb's note, say
     for c in planned:
         c.planned, c.reason = False, f"the plan failed: {why}"
     if not partial:
@@ -157,8 +158,8 @@ def _plan_clauses(robot, hand_map, obj, scene, grasp_type, goals, clauses, backe
         prefix = plan(goals[:keep] + [Goal("pick")])
         if prefix.feasible:
             done = _clauses_in(goals[:keep], planned)
-            for c in planned[:done]:
-                c.planned, c.reason = True, None
+            for c, note in zip(planned[:done], notes, strict=False):
+                c.planned, c.reason = True, note
             prefix.flags.append(
                 f"partial: only the feasible prefix was planned ({done} of {len(planned)} clauses, then a lift); "
                 f"the whole instruction failed: {why}"

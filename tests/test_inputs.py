@@ -241,6 +241,7 @@ def _namespace() -> dict:
     import lfo.parsing
     import lfo.recognition.images
     import lfo.recognition.recognizer
+    import lfo.recognition.reliability
     import lfo.skill.export
     import lfo.skill.record
     import lfo.skill.render
@@ -270,6 +271,7 @@ def _namespace() -> dict:
         lfo.parsing: ("parse_instruction",),
         lfo.recognition.images: ("load_image",),
         lfo.recognition.recognizer: ("Recognizer",),
+        lfo.recognition.reliability: ("calibrate",),
         lfo.skill.export: ("export",),
         lfo.skill.record: ("load_record",),
         lfo.skill.scene: ("load_scene", "default_scene", "parse_scene"),

@@ -44,6 +44,17 @@ def image(tmp_path_factory):
     return str(path)
 
 
+GRASP_OF = {  # a grasp type per object that both robots plan (the CNN's answer on a real-looking image)
+    "apple": "sphere_4_finger",
+    "plate": "sphere_4_finger",
+    "peach": "sphere_4_finger",
+    "chip can": "sphere_4_finger",
+    "glass cleaner": "adducted_thumb",
+    "sponge": "prismatic_4_finger",
+    "mug": "precision_sphere",
+}
+
+
 @pytest.mark.parametrize(
     "robot, instruction",
     [
@@ -54,7 +65,9 @@ def image(tmp_path_factory):
     + [("panda", "Pour from the glass cleaner"), ("panda", "Wipe the table with the sponge"), ("ur5_allegro", "Pour from the mug")],
 )
 def test_recorded_poses_are_reached_by_the_recorded_solutions(teacher, image, robot, instruction):
-    result = teacher.teach(image, instruction, robot, default_scene())
+    # The test image is noise, which the recognizer flags as unreliable: the grasp type is given.
+    grasp = next(g for name, g in GRASP_OF.items() if instruction.endswith(name))
+    result = teacher.teach(image, instruction, robot, default_scene(), grasp_type=grasp)
     record = result.record
     assert result.feasible and record.skills[0].skill is Skill.GRASP and record.skills[-1].skill is Skill.RELEASE
     r = load_robot(robot)
@@ -98,7 +111,8 @@ def test_unknown_object_falls_back_to_cnn_only_and_says_so(teacher, image):
 
 
 def test_records_round_trip_yaml_and_json(teacher, image, tmp_path):
-    record = teacher.teach(image, "Put the mug on the plate", "ur5_allegro", default_scene()).record
+    record = teacher.teach(image, "Put the mug on the plate", "ur5_allegro", default_scene(), grasp_type="precision_sphere").record
+    assert record.recognition.image_evidence is not None and not record.recognition.image_evidence.reliable
     for name in ("r.yaml", "r.json"):
         path = save_record(record, tmp_path / name)
         assert load_record(path) == record
@@ -106,7 +120,9 @@ def test_records_round_trip_yaml_and_json(teacher, image, tmp_path):
     assert data["quaternion_order"] == "wxyz" and data["units"]["length"] == "m"
     assert len(data["demonstration"]["image"]["sha256"]) == 64
     assert "timings" not in data and "seconds" not in data["skills"][0]["waypoints"][0]["ik"]
-    timed = teacher.teach(image, "Put the mug on the plate", "ur5_allegro", default_scene(), timings=True).record
+    timed = teacher.teach(
+        image, "Put the mug on the plate", "ur5_allegro", default_scene(), timings=True, grasp_type="precision_sphere"
+    ).record
     assert set(timed.timings) == {"parse", "cnn", "fusion", "planning"} and timed.grasp.waypoints[0].ik.seconds > 0
 
 
@@ -125,7 +141,7 @@ def test_the_shipped_json_schema_is_the_records_own_and_accepts_real_records(tea
 
     shipped = json.loads(SCHEMA_FILE.read_text())
     assert shipped == json.loads(json.dumps(json_schema())), "regenerate it: python -m lfo.skill.record"
-    record = teacher.teach(image, "Pour from the mug", "ur5_allegro", default_scene()).record
+    record = teacher.teach(image, "Pour from the mug", "ur5_allegro", default_scene(), grasp_type="precision_sphere").record
     jsonschema.Draft202012Validator(shipped).validate(record.to_data())
     broken = record.to_data()
     broken["skills"][0]["approach_direction"] = "down"

@@ -34,6 +34,20 @@ def register(commands) -> None:
     p.set_defaults(run=run_train)
 
     p = commands.add_parser(
+        "calibrate",
+        help="say how sure a model is: temperature and out-of-distribution threshold, stored in the checkpoint",
+        description="Fit the temperature of p(g|i) and the out-of-distribution score's threshold on a "
+        "held-out look, the feature statistics on the training look, and write them into the checkpoint.",
+    )
+    p.add_argument("model", help="checkpoint to calibrate")
+    p.add_argument("--fit", required=True, metavar="DATASET", help="the training look (its train split is used)")
+    p.add_argument("--heldout", required=True, metavar="DATASET", help="a look never trained on (e.g. lfo synth --set ycb-mimic)")
+    p.add_argument("-o", "--output", help="checkpoint to write (default: the model, replaced)")
+    p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(run=run_calibrate)
+
+    p = commands.add_parser(
         "recognize", help="grasp type of an image (or a folder), fused with the object's affordance"
     )
     p.add_argument("--image", required=True, help="image file, or a folder of images for batch inference")
@@ -82,11 +96,43 @@ def run_train(args) -> int:
     return 0
 
 
+def run_calibrate(args) -> int:
+    import dataclasses
+
+    import torch
+
+    from grasp_map.taxonomy import default_taxonomy
+    from lfo.recognition.recognizer import Recognizer
+    from lfo.recognition.reliability import calibrate
+    from lfo_base.atomic import check_writable
+
+    output = args.output or args.model
+    check_writable(output)
+    torch.set_num_threads(args.threads)
+    recognizer = Recognizer.load(args.model)
+    calibration = calibrate(recognizer, args.fit, args.heldout, default_taxonomy(), progress=not args.quiet)
+    half = all(v.dtype == torch.float16 for v in _stored_weights(args.model))
+    dataclasses.replace(recognizer, calibration=calibration).save(output, half=half)
+    i = calibration.info
+    print(
+        f"wrote {output}: temperature {calibration.temperature:.3f} (held-out ECE {i['heldout_ece_before']:.3f} -> "
+        f"{i['heldout_ece_after']:.3f}), out-of-distribution threshold {calibration.threshold:.1f} "
+        f"({i['heldout_flagged']:.1%} of the {i['n_heldout']} held-out images above it)"
+    )
+    return 0
+
+
+def _stored_weights(path):
+    import torch
+
+    return [v for v in torch.load(path, map_location="cpu", weights_only=True)["state_dict"].values() if v.is_floating_point()]
+
+
 def run_recognize(args) -> int:
     from pathlib import Path
 
     from lfo.affordance import resolve_db
-    from lfo.recognition.recognize import fuse_one
+    from lfo.recognition.recognize import fuse_image
     from lfo.recognition.recognizer import Recognizer
 
     db = resolve_db(args.db)
@@ -101,8 +147,7 @@ def run_recognize(args) -> int:
         return _recognize_folder(recognizer, target, db, object_name, args)
     from lfo.recognition.images import load_image
 
-    image = load_image(target, recognizer.input_size)
-    result = fuse_one(recognizer, recognizer.probabilities(image)[0], db, object_name, args.kind, str(target))
+    result = fuse_image(recognizer, load_image(target, recognizer.input_size), db, object_name, args.kind, str(target))
     if args.json:
         emit_json(result.to_dict())
         return 0
@@ -123,6 +168,10 @@ def run_recognize(args) -> int:
         for g in tax.ids
     ]
     print(table(rows, ("grasp type", "p(g|i)", f"p(g|o) {args.kind}", "p(g|i,o)")))
+    e = result.evidence
+    if e is not None:
+        verdict = "reliable" if e["reliable"] else "UNRELIABLE: the image is unlike what the model was trained on"
+        print(f"image evidence: out-of-distribution score {e['score']:.0f} (threshold {e['threshold']:.0f}): {verdict}")
     print(
         f"answer: {result.grasp_type} ({result.method})"
         + (f"  [flags: {', '.join(result.flags)}]" if result.flags else "")
@@ -136,7 +185,7 @@ def _recognize_folder(recognizer, folder, db, object_name, args) -> int:
 
     from lfo.datasets import IMAGE_SUFFIXES
     from lfo.recognition.images import load_image
-    from lfo.recognition.recognize import fuse_one
+    from lfo.recognition.recognize import fuse_images
     from lfo_base.errors import InputError, LfoError
 
     files = sorted(p for p in folder.rglob("*") if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
@@ -152,10 +201,7 @@ def _recognize_folder(recognizer, folder, db, object_name, args) -> int:
             except LfoError as err:
                 skipped.append({"image": str(path), "error": str(err)})
         if batch:
-            probs = recognizer.probabilities(np.stack(batch))
-            results += [
-                fuse_one(recognizer, p, db, object_name, args.kind, str(n)) for p, n in zip(probs, names, strict=True)
-            ]
+            results += fuse_images(recognizer, np.stack(batch), db, object_name, args.kind, names)
     code = 2 if not results else 0  # every image unreadable: the run failed
     if args.json:
         emit_json({"results": [r.to_dict() for r in results], "skipped": skipped})

@@ -10,6 +10,8 @@ import numpy as np
 FLAG_NO_OBJECT = "no_object_name"
 FLAG_NO_MATCH = "no_affordance_match"
 FLAG_LACKS = "model_lacks_types"
+FLAG_UNRELIABLE = "image_unreliable"
+SUPPORT_MASS_MIN = 1e-3  # p(g|i) mass on the object's support below which the image says nothing about it
 
 
 @dataclass
@@ -27,6 +29,7 @@ class Recognition:
     method: str
     flags: list[str] = field(default_factory=list)
     model: str = ""
+    evidence: dict | None = None  # {score, threshold, reliable}: the out-of-distribution check of the image
 
     def to_dict(self) -> dict:
         return {
@@ -41,17 +44,29 @@ class Recognition:
             "grasp_type": self.grasp_type,
             "method": self.method,
             "flags": self.flags,
+            "image_evidence": self.evidence,
         }
 
 
-def fuse_one(recognizer, p_model: np.ndarray, db, object_name: str | None, kind: str, image: str) -> Recognition:
-    """Fuse one image's model output (C,) with the affordance of ``object_name`` from ``db``."""
+def fuse_one(
+    recognizer, p_model: np.ndarray, db, object_name: str | None, kind: str, image: str, evidence=None
+) -> Recognition:
+    """Fuse one image's model output (C,) with the affordance of ``object_name`` from ``db``.
+
+    ``evidence`` is ``(score, threshold)`` of the image's out-of-distribution check (None: not
+    checked). Where the image evidence is unreliable (a score above the threshold), or
+    p(g|i) puts less than :data:`SUPPORT_MASS_MIN` on the object's support, the answer is the
+    affordance alone (method ``varied-only`` / ``uniform-only``), flagged.
+    """
     from lfo.fusion import FLAG_AFFORDANCE_ONLY, fuse
 
     tax = db.taxonomy
     p_image = recognizer.to_taxonomy(p_model[None], tax)[0]
     flags = []
     lacking = [g for g in tax.ids if g not in {tax.find(c) for c in recognizer.classes}]
+    reliable = evidence is None or bool(evidence[0] <= evidence[1])
+    if not reliable:
+        flags.append(FLAG_UNRELIABLE)
     match, dist = (None, None)
     if object_name:
         match, dist = db.lookup(object_name, kind)
@@ -61,10 +76,12 @@ def fuse_one(recognizer, p_model: np.ndarray, db, object_name: str | None, kind:
     else:
         p_object = db.entries[match.key].vector(tax, kind)
         prior = recognizer.prior_in(tax)
-        fused = fuse(p_image, p_object, prior if prior.sum() > 0 else None)
-        posterior, method = fused.posterior, f"cnn+{kind}"
-        if fused.affordance_only:
+        if p_image[p_object > 0].sum() < SUPPORT_MASS_MIN:
             flags.append(FLAG_AFFORDANCE_ONLY)
+        if not reliable or FLAG_AFFORDANCE_ONLY in flags:
+            posterior, method = p_object / p_object.sum(), f"{kind}-only"
+        else:
+            posterior, method = fuse(p_image, p_object, prior if prior.sum() > 0 else None).posterior, f"cnn+{kind}"
         if lacking and any(p_object[tax.index(g)] > 0 for g in lacking):
             flags.append(f"{FLAG_LACKS}:{','.join(g for g in lacking if p_object[tax.index(g)] > 0)}")
     return Recognition(
@@ -79,11 +96,25 @@ def fuse_one(recognizer, p_model: np.ndarray, db, object_name: str | None, kind:
         method=method,
         flags=flags,
         model=recognizer.source,
+        evidence=None
+        if evidence is None
+        else {"score": round(float(evidence[0]), 3), "threshold": round(float(evidence[1]), 3), "reliable": reliable},
     )
+
+
+def fuse_image(recognizer, image: np.ndarray, db, object_name: str | None, kind: str, name: str) -> Recognition:
+    """Recognise one decoded image (H, W, 3) uint8: calibrated p(g|i), its check, the fusion."""
+    return fuse_images(recognizer, image[None], db, object_name, kind, [name])[0]
+
+
+def fuse_images(recognizer, images: np.ndarray, db, object_name, kind: str, names) -> list[Recognition]:
+    """:func:`fuse_image` for (N, H, W, 3) images in one forward pass."""
+    evidence = recognizer.assess(images)
+    checks = [None] * len(names) if evidence.scores is None else [(s, evidence.threshold) for s in evidence.scores]
+    return [fuse_one(recognizer, p, db, object_name, kind, str(n), c) for p, n, c in zip(evidence.p, names, checks, strict=True)]
 
 
 def recognize_file(recognizer, path: str | Path, db, object_name: str | None = None, kind: str = "varied"):
     from lfo.recognition.images import load_image
 
-    image = load_image(path, recognizer.input_size)
-    return fuse_one(recognizer, recognizer.probabilities(image)[0], db, object_name, kind, str(path))
+    return fuse_image(recognizer, load_image(path, recognizer.input_size), db, object_name, kind, str(path))

@@ -10,6 +10,8 @@ Checkpoint (``torch.save`` of a dict, written atomically)::
     recipe: {optimiser, lr, batch, epochs, patience, augmentation, seed, freeze_backbone, ...}
     metrics: {valid_accuracy, epochs_run, train_seconds, n_train, n_valid, ...}
     state_dict: weights (float16 when saved with half=True; loaded back as float32)
+    calibration: optional {temperature, means, precision, threshold, info}
+                 (:mod:`lfo.recognition.reliability`; written by ``lfo calibrate``)
 """
 
 from __future__ import annotations
@@ -22,12 +24,29 @@ from typing import Any
 
 import numpy as np
 
+from lfo.recognition.reliability import Calibration
 from lfo_base.atomic import write_atomic
 from lfo_base.errors import InputError, NotFoundError
 
 FORMAT = "lfo-recognizer"
 VERSION = 1
 DEFAULT_MODEL = "default.pt"
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """What the image says and how far to trust it, for N images."""
+
+    p: np.ndarray  # (N, C) p(g|i), calibrated when the model has a calibration
+    scores: np.ndarray | None  # (N,) out-of-distribution scores (None: the model has no calibration)
+    threshold: float | None
+
+    @property
+    def reliable(self) -> np.ndarray:
+        """(N,) bool: the image looks like what the model was made for (always, without a calibration)."""
+        if self.scores is None:
+            return np.ones(len(self.p), dtype=bool)
+        return self.scores <= self.threshold
 
 
 @dataclass
@@ -42,9 +61,27 @@ class Recognizer:
     recipe: dict = field(default_factory=dict)
     metrics: dict = field(default_factory=dict)
     source: str = "<memory>"
+    calibration: Calibration | None = None
 
     def probabilities(self, images: np.ndarray, batch: int = 64) -> np.ndarray:
-        """p(g|i) for (N, H, W, 3) uint8 images of the input size: (N, C) in ``classes`` order."""
+        """The network's softmax for (N, H, W, 3) uint8 images of the input size: (N, C) in
+        ``classes`` order, uncalibrated (the paper's p(g|i); :meth:`assess` calibrates)."""
+        from lfo.recognition.reliability import softmax
+
+        return softmax(self.features_and_logits(images, batch)[1])
+
+    def assess(self, images: np.ndarray, batch: int = 64) -> Evidence:
+        """Calibrated p(g|i) and the out-of-distribution score of each image (one forward pass)."""
+        from lfo.recognition.reliability import softmax
+
+        features, logits = self.features_and_logits(images, batch)
+        c = self.calibration
+        if c is None:
+            return Evidence(softmax(logits), None, None)
+        return Evidence(softmax(logits, c.temperature), c.scores(features), c.threshold)
+
+    def features_and_logits(self, images: np.ndarray, batch: int = 64) -> tuple[np.ndarray, np.ndarray]:
+        """(N, D) pooled backbone features and (N, C) logits of (N, H, W, 3) uint8 images."""
         import torch
 
         images = np.asarray(images)
@@ -52,13 +89,16 @@ class Recognizer:
             images = images[None]
         if images.shape[1:] != (self.input_size, self.input_size, 3):
             raise InputError(f"images must be {self.input_size}x{self.input_size} RGB, got {images.shape[1:]}")
-        self.network.eval()
-        out = []
+        net = self.network.eval()
+        features, logits = [], []
         with torch.inference_mode():
             for start in range(0, len(images), batch):
                 x = self.normalise(torch.from_numpy(images[start : start + batch]))
-                out.append(torch.softmax(self.network(x), dim=1).numpy())
-        return np.concatenate(out).astype(np.float64)
+                x = net.maxpool(net.relu(net.bn1(net.conv1(x))))  # torchvision's ResNet.forward, split at the pool
+                pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
+                features.append(pooled.numpy())
+                logits.append(net.fc(pooled).numpy())
+        return np.concatenate(features).astype(np.float64), np.concatenate(logits).astype(np.float64)
 
     def normalise(self, images_uint8):
         """(N, H, W, 3) uint8 tensor -> (N, 3, H, W) float tensor, normalised, channels-last memory."""
@@ -113,6 +153,8 @@ class Recognizer:
             "metrics": dict(self.metrics),
             "state_dict": state,
         }
+        if self.calibration is not None:
+            payload["calibration"] = self.calibration.to_payload()
         buffer = io.BytesIO()
         torch.save(payload, buffer)
         return write_atomic(path, buffer.getvalue())
@@ -167,4 +209,5 @@ class Recognizer:
             recipe=dict(payload.get("recipe", {})),
             metrics=dict(payload.get("metrics", {})),
             source=name,
+            calibration=Calibration.from_payload(payload["calibration"]) if "calibration" in payload else None,
         )

@@ -270,9 +270,18 @@ class Demonstration(FileModel):
     object_pose_source: StrictStr
 
 
+class ImageEvidence(FileModel):
+    """The image's out-of-distribution check: its score, the model's threshold, and the verdict."""
+
+    score: NonNegative
+    threshold: NonNegative
+    reliable: StrictBool
+
+
 class Recognition(FileModel):
     model: StrictStr | None = None
-    method: Literal["cnn", "cnn+varied", "cnn+uniform", "given"]
+    # varied-only / uniform-only: the image evidence was unreliable, the affordance alone answered
+    method: Literal["cnn", "cnn+varied", "cnn+uniform", "varied-only", "uniform-only", "given"]
     kind: Literal["varied", "uniform"] | None = None
     p_image: Distribution
     match: MatchRecord | None = None
@@ -280,6 +289,7 @@ class Recognition(FileModel):
     posterior: Distribution
     grasp_type: Name
     flags: list[StrictStr] = []
+    image_evidence: ImageEvidence | None = None  # None: no image, or a model without a calibration
 
 
 class RobotRecord(FileModel):

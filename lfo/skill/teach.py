@@ -90,14 +90,18 @@ class Teacher:
         object_name = scene.object or parsed.object
         flags = []
         t = time.perf_counter()
+        check = None  # the image's out-of-distribution (score, threshold)
         if image is not None:
-            p_model = self.recognizer.probabilities(load_image(image, self.recognizer.input_size))[0]
+            evidence = self.recognizer.assess(load_image(image, self.recognizer.input_size))
+            p_model = evidence.p[0]
+            if evidence.scores is not None:
+                check = (float(evidence.scores[0]), evidence.threshold)
         else:
             p_model = np.full(len(self.recognizer.classes), 1.0 / len(self.recognizer.classes))
             flags.append("no image: p(g|i) uniform")
         clock.cnn = time.perf_counter() - t
         t = time.perf_counter()
-        result = fuse_one(self.recognizer, p_model, self.db, object_name, kind, str(image))
+        result = fuse_one(self.recognizer, p_model, self.db, object_name, kind, str(image), check)
         clock.fusion = time.perf_counter() - t
         recognition = result.to_dict()
         recognition.pop("image")
@@ -349,6 +353,12 @@ def summary_lines(t: Teaching) -> list[str]:
     ]
     top = sorted(rec.recognition.posterior.items(), key=lambda kv: -kv[1])[:3]
     lines.append("  top: " + ", ".join(f"{g} {p:.2f}" for g, p in top))
+    evidence = rec.recognition.image_evidence
+    if evidence is not None and not evidence.reliable:
+        lines.append(
+            f"  image evidence UNRELIABLE: out-of-distribution score {evidence.score:.0f} > threshold "
+            f"{evidence.threshold:.0f}; the object's affordance alone answered"
+        )
     if grasp is not None:
         lines.append(
             f"robot {rec.robot.name}: feasible; grip {grasp.grip}, approach "

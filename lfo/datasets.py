@@ -2,8 +2,10 @@
 
 Three layouts are read:
 
-- a manifest CSV with at least the columns ``path``, ``object``, ``grasp`` (optional
-  ``split``; relative paths are relative to the manifest's folder);
+- a manifest CSV with at least the columns ``path`` (or ``image``), ``object``, ``grasp``
+  (or ``grasp_type``), optional ``split`` and ``hand_box`` ("x0 y0 x1 y1", pixels: the image
+  is cropped around it, :mod:`lfo.recognition.images`); relative paths are relative to the
+  manifest's folder;
 - the sample code's training layout ``root/[<split>/]<GraspLabel>/<object>_<n>.<ext>``
   (the object is the file name without its trailing ``_<n>``);
 - the sample code's affordance layout ``root/<Object>/<file whose name contains the grasp label>``.
@@ -15,6 +17,7 @@ Grasp labels may be any spelling the taxonomy accepts (``Prismatic_2-finger``,
 from __future__ import annotations
 
 import csv
+import math
 import re
 from collections import Counter
 from dataclasses import dataclass, field
@@ -25,6 +28,7 @@ from lfo.matching import make_key
 from lfo_base.errors import InputError, NotFoundError, ValidationError
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp", ".webp")
+HandBox = tuple[float, float, float, float]  # x0, y0, x1, y1 in pixels of the image as shown
 SPLIT_NAMES = ("train", "valid", "val", "validation", "test")
 
 
@@ -34,6 +38,7 @@ class LabelledImage:
     object: str  # object key (snake_case)
     grasp: str  # canonical grasp id
     split: str | None = None
+    hand_box: HandBox | None = None
 
 
 @dataclass
@@ -80,6 +85,10 @@ def _scan_manifest(path: Path, taxonomy: Taxonomy) -> LabelledSet:
         raise InputError(f"{path}: not UTF-8 text (byte {err.start})") from None
     except csv.Error as err:
         raise InputError(f"{path}: not a readable CSV ({err})") from None
+    for alias, name in (("image", "path"), ("grasp_type", "grasp")):
+        for row in rows:
+            if name not in row and alias in row:
+                row[name] = row.pop(alias)
     missing = {"path", "object", "grasp"} - set(rows[0] if rows else {})
     if missing:
         raise ValidationError(
@@ -90,6 +99,9 @@ def _scan_manifest(path: Path, taxonomy: Taxonomy) -> LabelledSet:
         gid = taxonomy.find(row["grasp"] or "")
         if gid is None:
             raise ValidationError(str(path), f"line {line}", "grasp", f"{row['grasp']!r} is not a known grasp type")
+        box = None
+        if row.get("hand_box"):
+            box = parse_hand_box(row["hand_box"], f"{path}, line {line}, hand_box")
         image = Path(row["path"])
         image = image if image.is_absolute() else path.parent / image
         try:
@@ -97,8 +109,23 @@ def _scan_manifest(path: Path, taxonomy: Taxonomy) -> LabelledSet:
         except InputError:
             skipped.append((image, "no object name"))
             continue
-        items.append(LabelledImage(image, obj, gid, row.get("split") or None))
+        items.append(LabelledImage(image, obj, gid, row.get("split") or None, box))
     return LabelledSet(items, "manifest", skipped)
+
+
+def parse_hand_box(values, what: str = "--hand-box") -> HandBox:
+    """x0 y0 x1 y1 (pixels, x0 < x1, y0 < y1) from four numbers or a text of four numbers."""
+    if isinstance(values, str):
+        values = values.replace(",", " ").split()
+    try:
+        box = tuple(float(v) for v in values)
+    except (TypeError, ValueError):
+        raise InputError(f"{what}: {values!r} is not four numbers x0 y0 x1 y1") from None
+    if len(box) != 4 or not all(math.isfinite(v) for v in box):
+        raise InputError(f"{what}: expected four finite numbers x0 y0 x1 y1, got {list(values)!r}")
+    if not (box[0] < box[2] and box[1] < box[3]):
+        raise InputError(f"{what}: x0 < x1 and y0 < y1 needed, got {box}")
+    return box
 
 
 def _scan_folders(root: Path, taxonomy: Taxonomy) -> LabelledSet:

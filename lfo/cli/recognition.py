@@ -48,9 +48,32 @@ def register(commands) -> None:
     p.set_defaults(run=run_calibrate)
 
     p = commands.add_parser(
+        "evaluate",
+        help="measure the recognizer on labelled photos: accuracy, balanced accuracy, top-3, confusion, calibration",
+    )
+    p.add_argument(
+        "dataset",
+        help="a CSV (image or path, grasp or grasp_type, object, optional hand_box 'x0 y0 x1 y1') "
+        "or a folder in the sample code's layout",
+    )
+    p.add_argument("--model", metavar="CKPT", help="checkpoint (default: the shipped model)")
+    p.add_argument("--db", metavar="FILE", help="affordance database")
+    p.add_argument("--out", required=True, metavar="DIR", help="folder for metrics.json, summary.md and the plots")
+    p.add_argument("--json", action="store_true", help="print metrics.json")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(run=run_evaluate)
+
+    p = commands.add_parser(
         "recognize", help="grasp type of an image (or a folder), fused with the object's affordance"
     )
     p.add_argument("--image", required=True, help="image file, or a folder of images for batch inference")
+    p.add_argument(
+        "--hand-box",
+        nargs=4,
+        type=float,
+        metavar=("X0", "Y0", "X1", "Y1"),
+        help="the hand's box in the image (pixels): crop a square around it (default: the full frame)",
+    )
     group = p.add_mutually_exclusive_group()
     group.add_argument("--object", metavar="NAME", help="object name")
     group.add_argument("--instruction", metavar="TEXT", help="verbal instruction; the object is parsed from it")
@@ -96,6 +119,33 @@ def run_train(args) -> int:
     return 0
 
 
+def run_evaluate(args) -> int:
+    from lfo.affordance import resolve_db
+    from lfo.recognition.evaluate import METHODS, evaluate, write_report
+    from lfo.recognition.recognizer import Recognizer
+    from lfo_base.errors import InputError
+
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        raise InputError(f"--out {args.out}: exists and is not a folder")
+    db = resolve_db(args.db)
+    recognizer = Recognizer.load(args.model)
+    result = evaluate(recognizer, args.dataset, db, progress=not args.quiet)
+    write_report(result, args.out)
+    metrics = result.metrics()
+    for image, why in result.skipped[:10]:
+        print(f"lfo: skipped {image}: {why}", file=sys.stderr)
+    if args.json:
+        emit_json(metrics)
+    else:
+        rows = [(m, metrics[m]["accuracy"], metrics[m]["balanced_accuracy"], metrics[m]["top3"], metrics[m]["ece"]) for m in METHODS]
+        print(table(rows, ("method", "accuracy", "balanced", "top-3", "ECE")))
+        print(
+            f"{args.dataset}: {metrics['images']} images, {len(result.skipped)} skipped, "
+            f"{metrics['flagged_unreliable']:.1%} flagged unreliable; report in {args.out}"
+        )
+    return 0 if metrics["images"] else 2
+
+
 def run_calibrate(args) -> int:
     import dataclasses
 
@@ -132,9 +182,12 @@ def run_recognize(args) -> int:
     from pathlib import Path
 
     from lfo.affordance import resolve_db
+    from lfo.datasets import parse_hand_box
     from lfo.recognition.recognize import fuse_image
     from lfo.recognition.recognizer import Recognizer
+    from lfo_base.errors import InputError
 
+    box = None if args.hand_box is None else parse_hand_box(args.hand_box)  # before the model loads
     db = resolve_db(args.db)
     recognizer = Recognizer.load(args.model)
     object_name = args.object
@@ -144,10 +197,13 @@ def run_recognize(args) -> int:
         object_name = parse_instruction(args.instruction, db).object
     target = Path(args.image)
     if target.is_dir():
+        if args.hand_box is not None:
+            raise InputError("--hand-box is for one image; give a folder's boxes in a CSV to lfo evaluate")
         return _recognize_folder(recognizer, target, db, object_name, args)
     from lfo.recognition.images import load_image
 
-    result = fuse_image(recognizer, load_image(target, recognizer.input_size), db, object_name, args.kind, str(target))
+    image = load_image(target, recognizer.input_size, box)
+    result = fuse_image(recognizer, image, db, object_name, args.kind, str(target))
     if args.json:
         emit_json(result.to_dict())
         return 0

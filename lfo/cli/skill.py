@@ -21,6 +21,13 @@ def register(commands) -> None:
         "on a robot and write the skill record (YAML, or JSON for a .json name).",
     )
     p.add_argument("--image", help="first-person image of the grasping hand")
+    p.add_argument(
+        "--hand-box",
+        nargs=4,
+        type=float,
+        metavar=("X0", "Y0", "X1", "Y1"),
+        help="the hand's box in the image (pixels): crop a square around it (default: the full frame)",
+    )
     p.add_argument("--instruction", help='verbal instruction, e.g. "Pick up the mug"')
     p.add_argument(
         "--batch",
@@ -137,6 +144,9 @@ def run_teach(args) -> int:
         from lfo_base.atomic import check_writable
 
         check_writable(args.output)
+    from lfo.datasets import parse_hand_box
+
+    box = None if args.hand_box is None else parse_hand_box(args.hand_box)
     teacher = Teacher(resolve_db(args.db), args.model)
     result = teacher.teach(
         args.image,
@@ -148,6 +158,7 @@ def run_teach(args) -> int:
         timings=args.timings,
         physics=not args.no_physics,
         partial=args.partial,
+        hand_box=box,
     )
     if args.output:
         save_record(result.record, args.output)

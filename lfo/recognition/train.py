@@ -61,7 +61,7 @@ def load_set(items, classes: tuple[str, ...], size: int, progress: bool = True, 
             skipped.append((str(item.path), f"grasp type {item.grasp} is not a class of the model"))
             continue
         try:
-            images.append(load_image(item.path, size))
+            images.append(load_image(item.path, size, item.hand_box))
         except LfoError as err:
             skipped.append((str(item.path), str(err)))
             continue

@@ -261,6 +261,7 @@ class ParseRecord(FileModel):
 class ImageRecord(FileModel):
     path: StrictStr
     sha256: Digest
+    hand_box: tuple[Number, Number, Number, Number] | None = Field(default=None, exclude_if=_none_left_out)  # px
 
 
 class Demonstration(FileModel):

@@ -67,6 +67,7 @@ class Teacher:
         timings: bool = False,
         physics: bool = True,
         partial: bool = False,
+        hand_box=None,
     ) -> Teaching:
         """Parse, recognise (unless ``grasp_type`` is given), plan every clause and build the record.
 
@@ -75,6 +76,8 @@ class Teacher:
         Without ``physics`` a plan is feasible when it is reached and collision-free, without
         its execution in MuJoCo physics. With ``partial``, an instruction whose clauses cannot
         all be planned gets the longest feasible prefix of them (then a lift), flagged.
+        ``hand_box`` (x0, y0, x1, y1 pixels) crops the image around the hand
+        (:mod:`lfo.recognition.images`).
         """
         from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
@@ -92,7 +95,7 @@ class Teacher:
         t = time.perf_counter()
         check = None  # the image's out-of-distribution (score, threshold)
         if image is not None:
-            evidence = self.recognizer.assess(load_image(image, self.recognizer.input_size))
+            evidence = self.recognizer.assess(load_image(image, self.recognizer.input_size, hand_box))
             p_model = evidence.p[0]
             if evidence.scores is not None:
                 check = (float(evidence.scores[0]), evidence.threshold)
@@ -135,6 +138,7 @@ class Teacher:
             scene=scene,
             taxonomy=self.db.taxonomy,
             clauses=clauses,
+            hand_box=hand_box,
             timings=clock.as_dict() if timings else None,
         )
         return Teaching(record, chosen, float(result.posterior[chosen]), clock)
@@ -289,7 +293,7 @@ def _rounded_probabilities(recognition: dict) -> dict:
 
 
 def build_record(
-    *, instruction, parse, image, recognition, robot, hand, plan, obj, scene, taxonomy, clauses=(), timings=None
+    *, instruction, parse, image, recognition, robot, hand, plan, obj, scene, taxonomy, clauses=(), hand_box=None, timings=None
 ) -> SkillRecord:
     """The typed record of one planned demonstration; ``timings`` (s per stage) only when asked for."""
     from lfo.skill.record import validate
@@ -309,7 +313,7 @@ def build_record(
         "demonstration": {
             "instruction": instruction,
             "parse": parse,
-            "image": {"path": str(image), "sha256": sha256_of(image)} if image else None,
+            "image": {"path": str(image), "sha256": sha256_of(image), "hand_box": hand_box} if image else None,
             "object_pose_source": scene.source,
         },
         "recognition": _rounded_probabilities(recognition),

@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 from pydantic import Field, StrictBool, StrictStr, model_validator
 
-from lfo_base.errors import NotFoundError
+from lfo_base.errors import NotFoundError, ValidationError
 from lfo_base.models import FileModel, Name, Number, UnitVec3, Vec3, field_error, parse_model
 from lfo_base.poses import make_pose, rotation_from_euler_xyz, rotation_z_to
 from lfo_base.yamlio import load_package_yaml, load_yaml_file
@@ -240,5 +240,11 @@ def load_catalog(path: str | Path) -> ObjectCatalog:
 
 @lru_cache(maxsize=1)
 def default_catalog() -> ObjectCatalog:
-    """The shipped catalog of the 21 household (YCB) objects."""
-    return parse_catalog(load_package_yaml("grasp_map", "objects.yaml"), "grasp_map/data/objects.yaml")
+    """The shipped catalog: the paper's 21 household (YCB) objects (``objects.yaml``) and the
+    everyday objects of ``household_objects.yaml``."""
+    paper = parse_catalog(load_package_yaml("grasp_map", "objects.yaml"), "grasp_map/data/objects.yaml")
+    extra = parse_catalog(load_package_yaml("grasp_map", "household_objects.yaml"), "grasp_map/data/household_objects.yaml")
+    twice = sorted(set(paper.objects) & set(extra.objects))
+    if twice:
+        raise ValidationError("grasp_map/data/household_objects.yaml", twice[0], None, "is also in objects.yaml")
+    return paper.model_copy(update={"objects": {**paper.objects, **extra.objects}, "file": "grasp_map/data/objects.yaml + household_objects.yaml"})

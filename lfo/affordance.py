@@ -45,6 +45,8 @@ FORMAT = "lfo-affordance"
 _TOP_FIELDS = ("format", "version", "grasp_types", "objects")
 VERSION = 1
 SHIPPED_SOURCE = "lfo/data/affordance.yaml (shipped default)"
+HOUSEHOLD_SOURCE = "lfo/data/household.yaml"
+EVERYDAY_SOURCE = "lfo/data/affordance.yaml + household.yaml (shipped default)"
 KEY_PATTERN = re.compile(r"^[a-z0-9][a-z0-9_]*$")
 
 
@@ -218,8 +220,19 @@ class AffordanceDB:
 
     @classmethod
     def shipped(cls) -> AffordanceDB:
-        """The database shipped with lfo (21 household objects, 13 grasp types)."""
+        """The paper's database (21 household objects, 13 grasp types): what its experiments use."""
         return cls.from_dict(load_package_yaml("lfo", "affordance.yaml"), SHIPPED_SOURCE)
+
+    @classmethod
+    def everyday(cls) -> AffordanceDB:
+        """The paper's 21 objects and the everyday objects of ``lfo/data/household.yaml`` (assumed
+        values): the default of the commands that look objects up by name."""
+        paper = cls.shipped()
+        extra = cls.from_dict(load_package_yaml("lfo", "household.yaml"), HOUSEHOLD_SOURCE)
+        twice = sorted(set(paper.entries) & set(extra.entries))
+        if twice:
+            raise ValidationError(HOUSEHOLD_SOURCE, twice[0], None, "is also an entry of lfo/data/affordance.yaml")
+        return replace(paper, entries={**paper.entries, **extra.entries}, source=EVERYDAY_SOURCE)
 
     @cached_property
     def matcher(self) -> NameMatcher:
@@ -320,10 +333,14 @@ def editing(path: str | Path, *, create: bool = False) -> Iterator[AffordanceDB]
             yield AffordanceDB.load(path)
 
 
-def resolve_db(path: str | Path | None) -> AffordanceDB:
-    """The database named by ``path``, else by ``$LFO_AFFORDANCE_DB``, else the shipped one."""
+def resolve_db(path: str | Path | None, *, paper: bool = False) -> AffordanceDB:
+    """The database named by ``path``, else by ``$LFO_AFFORDANCE_DB``, else the shipped one: the
+    paper's 21 objects and the everyday ones (:meth:`AffordanceDB.everyday`), or with ``paper``
+    the paper's alone (what the synthetic sets and check-map cover)."""
     path = path or os.environ.get("LFO_AFFORDANCE_DB")
-    return AffordanceDB.load(path) if path else AffordanceDB.shipped()
+    if path:
+        return AffordanceDB.load(path)
+    return AffordanceDB.shipped() if paper else AffordanceDB.everyday()
 
 
 def from_counts(counts: Mapping[str, Mapping[str, int]], taxonomy: Taxonomy, provenance: str) -> AffordanceDB:

@@ -139,7 +139,7 @@ def parse_instruction(text: str, db=None, vocabulary: Vocabulary | None = None) 
     """Parse ``text`` into verb, task, object, attributes, destination and laterality.
 
     ``db`` is the :class:`lfo.affordance.AffordanceDB` whose object names are preferred
-    (default: the shipped database). Raises :class:`InputError` for empty text or text
+    (default: the shipped database with the everyday objects). Raises :class:`InputError` for empty text or text
     with neither a verb nor an object.
     """
     if not isinstance(text, str) or not text.strip():
@@ -151,7 +151,7 @@ def parse_instruction(text: str, db=None, vocabulary: Vocabulary | None = None) 
     if db is None:
         from lfo.affordance import AffordanceDB
 
-        db = AffordanceDB.shipped()
+        db = AffordanceDB.everyday()
     vocab = vocabulary or default_vocabulary()
     lowered = text.lower().replace("’", "'")
     laterality = None

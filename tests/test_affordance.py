@@ -24,7 +24,26 @@ def db():
 
 def test_shipped_database_has_the_21_objects_of_the_catalog(db):
     assert len(db) == 21
-    assert set(db.keys()) == set(default_catalog().keys())
+    assert set(db.keys()) <= set(default_catalog().keys())
+
+
+def test_the_everyday_database_finds_what_people_name_and_marks_it_assumed():
+    everyday = AffordanceDB.everyday()
+    assert len(everyday) == 67 and set(everyday.keys()) == set(default_catalog().keys())
+    for name, key in [("round bottle", "water_bottle"), ("jar", "glass_jar"), ("bread", "bread_loaf"), ("cheese", "cheese"),
+                      ("the remote", "tv_remote"), ("cup", "mug"), ("bowl", "metal_bowl")]:
+        assert everyday.match(name).key == key, name
+    for key, entry in everyday.entries.items():
+        if key not in AffordanceDB.shipped().entries:
+            assert entry.assumed and abs(sum(entry.varied.values()) - 1) < 1e-6, key
+    paper = AffordanceDB.shipped()
+    for key, entry in paper.entries.items():  # the everyday names never take a paper object's names
+        for name in [key.replace("_", " "), entry.label, *entry.synonyms]:
+            for said in (name, f"the red {name}", f"{name}s"):
+                if paper.match(said).key == key:
+                    assert everyday.match(said).key == key, said
+    bottle = everyday.entries["water_bottle"].varied
+    assert "large_diameter" in bottle  # a hand around a bottle: what real first-person photos show most
 
 
 @pytest.mark.parametrize("key", sorted(REFERENCE))

@@ -9,7 +9,7 @@ from lfo_base.errors import NotFoundError, ValidationError
 
 def test_shipped_catalog_sizes_in_metres():
     cat = default_catalog()
-    assert len(cat.keys()) == 21
+    assert len(cat.keys()) == 21 + 46  # the paper's objects and the everyday ones
     assert cat["chip_can"].size == (0.075, 0.075, 0.250) and cat["chip_can"].shape == "cylinder"
     assert cat["spatula"].long_axis == 0 and cat["cracker_box"].long_axis == 2
     assert "handle" in cat["mug"].features and cat["wine_glass"].ycb_id is None
@@ -60,3 +60,17 @@ def test_grips_are_unit_and_scaled_objects_keep_their_kind():
     assert grip.kind == "handle" and abs(np.linalg.norm(grip.axis) - 1) < 1e-12
     wide = mug.scaled((2.0, 1.0, 1.0))
     assert wide.key == "mug" and wide.grips["handle"].kind == "handle" and wide.size[0] == 2 * mug.size[0]
+
+
+def test_every_everyday_object_has_a_solid_stand_in_with_mass_and_grips():
+    from lfo.affordance import AffordanceDB
+
+    cat, everyday = default_catalog(), AffordanceDB.everyday()
+    extra = [k for k in everyday.keys() if k not in AffordanceDB.shipped().entries]
+    assert len(extra) == 46 and set(extra) <= set(cat.keys())
+    for key in extra:
+        obj = cat[key]
+        assert obj.mass_kg is not None and obj.parts and obj.grips, key
+        assert all(0.003 <= g.span <= 0.3 for g in obj.grips.values()), key
+        tops = [p.placement()[1].translation[2] for p in obj.parts]
+        assert min(tops) >= 0 and max(obj.size) < 0.35, key

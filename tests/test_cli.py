@@ -56,7 +56,7 @@ def test_show_json_contract():
 
 
 def test_show_no_match_exits_3_with_one_line():
-    r = run_lfo("affordance", "show", "glass")
+    r = run_lfo("affordance", "show", "winee")
     assert r.returncode == 3 and r.stdout == ""
     assert len(r.stderr.strip().splitlines()) == 1 and "wine_glass" in r.stderr and "Traceback" not in r.stderr
 

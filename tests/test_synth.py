@@ -144,7 +144,9 @@ def test_mimic_looks_never_reuse_a_training_look():
         for variant in entry["mimic"]:
             assert variant.colours != canonical.colours, obj
             assert variant.scale != (1.0, 1.0, 1.0) or variant.textures != canonical.textures, obj
-    assert set(looks()) == set(default_catalog().keys())
+    from lfo.affordance import AffordanceDB
+
+    assert set(looks()) == set(AffordanceDB.shipped().keys()) <= set(default_catalog().keys())
 
 
 def test_mimed_lighting_differs_between_train_and_test():

@@ -78,7 +78,7 @@ def register(commands) -> None:
         "check-map", help="test a robot's grasp map offline on every object of the affordance support"
     )
     p.add_argument("--robot", required=True, help="robot name (lfo robots list) or robot file")
-    p.add_argument("--objects", help="comma-separated object keys (default: all)")
+    p.add_argument("--objects", help="comma-separated object keys (default: the paper's 21, or every object of --db)")
     p.add_argument("--db", metavar="FILE", help="affordance database")
     p.add_argument("-o", "--output", metavar="DIR", help="write check.json and a contact sheet check.png here")
     p.add_argument("--json", action="store_true")
@@ -463,7 +463,8 @@ def run_check_map(args) -> int:
     hand_map = hand_map_for(robot)
     db = resolve_db(args.db)
     catalog = default_catalog()
-    keys = [k.strip() for k in args.objects.split(",")] if args.objects else [k for k in db.keys() if k in catalog]
+    covered = resolve_db(args.db, paper=True)  # by default the paper's objects (or every one of a --db)
+    keys = [k.strip() for k in args.objects.split(",")] if args.objects else [k for k in covered.keys() if k in catalog]
     for key in keys:
         if key not in db.entries or key not in catalog:
             raise NotFoundError(f"--objects: {key!r} is not an object of both the database and the catalog")

@@ -33,7 +33,7 @@ def register(commands) -> None:
 def run_synth(args) -> int:
     from lfo.affordance import resolve_db
 
-    db = resolve_db(args.db)
+    db = resolve_db(args.db, paper=True)
     if args.preview:
         from lfo.synth.preview import render_preview
 

@@ -218,3 +218,15 @@ def test_listing_the_commands_imports_no_heavy_module():
     code = "import sys, lfo.cli; lfo.cli.build_parser(); print(sorted(m for m in ('numpy', 'pinocchio', 'pydantic', 'torch') if m in sys.modules))"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "[]"
+
+
+def test_a_bad_image_is_reported_before_any_model_loads(tmp_path):
+    """The image is checked first: with a missing model as well, the image's error is the one given."""
+    bad = tmp_path / "notes.txt"
+    bad.write_text("not an image")
+    for command in (
+        ("recognize", "--image", str(bad), "--object", "apple"),
+        ("teach", "--image", str(bad), "--instruction", "Pick up the apple"),
+    ):
+        r = run_lfo(*command, "--model", str(tmp_path / "missing.pt"))
+        assert r.returncode == 2 and "not an image PIL can read" in r.stderr and "missing.pt" not in r.stderr, r.stderr

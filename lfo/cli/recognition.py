@@ -188,6 +188,10 @@ def run_recognize(args) -> int:
     from lfo_base.errors import InputError
 
     box = None if args.hand_box is None else parse_hand_box(args.hand_box)  # before the model loads
+    if not Path(args.image).is_dir():
+        from lfo.recognition.images import check_image
+
+        check_image(args.image)
     db = resolve_db(args.db)
     recognizer = Recognizer.load(args.model)
     object_name = args.object

@@ -140,6 +140,10 @@ def run_teach(args) -> int:
         if os.path.exists(args.image):
             raise InputError(f"image {args.image}: is a directory (use --batch for many images)")
         raise NotFoundError(f"image {args.image}: file does not exist")
+    if args.image is not None:
+        from lfo.recognition.images import check_image
+
+        check_image(args.image)  # a bad file is reported before the model loads
     if args.output:
         from lfo_base.atomic import check_writable
 

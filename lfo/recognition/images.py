@@ -46,6 +46,25 @@ def load_image(path: str | Path, size: int, hand_box: HandBox | None = None) -> 
         raise InputError(f"image {path}: unreadable ({err})") from None
 
 
+def check_image(path: str | Path) -> None:
+    """Raise the one-line error :func:`load_image` would, without decoding the pixels: what the
+    commands call before a model loads, so a bad file is reported at once."""
+    from PIL import Image, UnidentifiedImageError
+
+    path = Path(path)
+    if not path.exists():
+        raise NotFoundError(f"image {path}: file does not exist")
+    if path.is_dir():
+        raise InputError(f"image {path}: is a directory, expected an image file")
+    try:
+        with Image.open(path) as im:
+            im.verify()
+    except UnidentifiedImageError:
+        raise InputError(f"image {path}: not an image PIL can read (expected JPEG or PNG)") from None
+    except (OSError, ValueError, SyntaxError) as err:
+        raise InputError(f"image {path}: unreadable ({err})") from None
+
+
 def _around(im, box: HandBox, path: Path):
     """The square crop of ``im`` around the hand box (padded with the mean colour off the image)."""
     from PIL import Image

@@ -183,6 +183,14 @@ def test_cli_train_and_recognize(tmp_path):
     assert r.returncode == 2 and d["results"] == [] and len(d["skipped"]) == 2
     r = run_lfo("recognize", "--image", str(broken), "--model", str(model))
     assert r.returncode == 2 and r.stdout.strip().endswith("2 skipped (unreadable); every image failed")
+    tuned = tmp_path / "tuned.pt"  # fine-tuning keeps the checkpoint's classes and input size
+    r = run_lfo("train", str(root), "-o", str(tuned), "--init", str(model), "--size", "64", "--epochs", "1", "--lr", "1e-4", "--quiet", "--threads", "2")
+    assert r.returncode == 0 and "32px, 3 classes" in r.stdout, r.stderr
+    before, after = Recognizer.load(model), Recognizer.load(tuned)
+    assert after.classes == before.classes and after.input_size == 32 and after.recipe["init"] == str(model)
+    assert any((a != b).any() for a, b in zip(after.network.state_dict().values(), before.network.state_dict().values(), strict=True))
+    r = run_lfo("train", str(root), "-o", str(tuned), "--init", str(tmp_path / "none.pt"))
+    assert r.returncode == 3 and "--init" in r.stderr and "does not exist" in r.stderr
     r = run_lfo("recognize", "--image", str(tmp_path / "nothing.jpg"), "--model", str(model))
     assert r.returncode == 3 and "does not exist" in r.stderr
     r = run_lfo("recognize", "--image", str(image), "--model", str(root / "train" / "Tripod" / "broken_0.png"))

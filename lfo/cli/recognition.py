@@ -26,6 +26,12 @@ def register(commands) -> None:
     p.add_argument("--seed", type=seed, default=0)
     p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")
     p.add_argument("--weights", metavar="FILE", help="local backbone weights to start from (e.g. ImageNet)")
+    p.add_argument(
+        "--init",
+        metavar="CKPT",
+        help="fine-tune this checkpoint on the dataset (e.g. your own labelled photos): its backbone, classes, "
+        "input size and prior are kept (--backbone and --size are then ignored); calibrate the result again",
+    )
     p.add_argument("--freeze-backbone", action="store_true", help="train only the head (the sample code's way)")
     p.add_argument("--no-flip", action="store_true", help="no random horizontal reflection")
     p.add_argument("--per-type", type=integer(1), help="use at most N training images per grasp type")
@@ -91,6 +97,8 @@ def run_train(args) -> int:
 
     if args.weights and not os.path.isfile(args.weights):
         raise NotFoundError(f"--weights {args.weights}: file does not exist")
+    if args.init and not os.path.isfile(args.init):
+        raise NotFoundError(f"--init {args.init}: file does not exist")
     check_writable(args.output)  # before minutes of training, not after
     config = TrainConfig(
         backbone=args.backbone,
@@ -103,6 +111,7 @@ def run_train(args) -> int:
         threads=args.threads,
         freeze_backbone=args.freeze_backbone,
         weights=args.weights,
+        init=args.init,
         flip=not args.no_flip,
     )
     recognizer, skipped = train_on_dataset(args.dataset, config, per_type=args.per_type, progress=not args.quiet)
@@ -112,7 +121,7 @@ def run_train(args) -> int:
     path = recognizer.save(args.output, half=args.half)
     m = recognizer.metrics
     print(
-        f"wrote {path}: {args.backbone} {args.size}px, {len(classes)} classes, {m['n_train']} train / "
+        f"wrote {path}: {recognizer.backbone} {recognizer.input_size}px, {len(classes)} classes, {m['n_train']} train / "
         f"{m['n_valid']} valid images, best valid accuracy {m['valid_accuracy']:.3f} at epoch {m['best_epoch']} "
         f"of {m['epochs_run']}, {m['train_seconds']:.0f} s"
     )

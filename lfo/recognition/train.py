@@ -31,6 +31,7 @@ class TrainConfig:
     threads: int | None = None
     freeze_backbone: bool = False
     weights: str | None = None
+    init: str | None = None  # a checkpoint to fine-tune: its network, classes, input size and prior
     flip: bool = True
     translate: float = 10 / 256  # fraction of the image size, as the sample code
     hue: float = 0.05  # max shift, fraction of the hue circle
@@ -138,8 +139,11 @@ def train(
     grasp_prior: dict[str, float],
     config: TrainConfig,
     progress: bool = True,
+    init: Recognizer | None = None,
 ) -> Recognizer:
-    """Train a recognizer; returns it with the best-validation weights and its metrics."""
+    """Train a recognizer; returns it with the best-validation weights and its metrics. With
+    ``init`` its network is fine-tuned (its classes and input size are kept; its calibration,
+    no longer true of the new weights, is dropped)."""
     import torch
     from tqdm import tqdm
 
@@ -151,12 +155,20 @@ def train(
         torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
     generator = torch.Generator().manual_seed(config.seed)
-    network = build_network(
-        config.backbone, len(classes), weights=config.weights, freeze_backbone=config.freeze_backbone
-    ).to(memory_format=torch.channels_last)
-    recognizer = Recognizer(
-        network, tuple(classes), config.input_size, config.backbone, IMAGENET_MEAN, IMAGENET_STD, dict(grasp_prior)
-    )
+    if init is not None:
+        network = init.network
+        for name, param in network.named_parameters():
+            param.requires_grad = not config.freeze_backbone or name.startswith("fc.")
+        recognizer = Recognizer(
+            network, init.classes, init.input_size, init.backbone, init.mean, init.std, dict(init.grasp_prior)
+        )
+    else:
+        network = build_network(
+            config.backbone, len(classes), weights=config.weights, freeze_backbone=config.freeze_backbone
+        ).to(memory_format=torch.channels_last)
+        recognizer = Recognizer(
+            network, tuple(classes), config.input_size, config.backbone, IMAGENET_MEAN, IMAGENET_STD, dict(grasp_prior)
+        )
     params = [p for p in network.parameters() if p.requires_grad]
     optimiser = torch.optim.Adam(params, lr=config.lr)
     images = torch.from_numpy(train_set.images)
@@ -245,11 +257,15 @@ def train_on_dataset(
     train_items, valid_items = train_valid(scan_dataset(dataset, tax).items, seed=config.seed)
     if per_type is not None:
         train_items = per_type_subset(train_items, per_type, seed=config.seed)
-    classes = classes_of(train_items, tax)
+    if not train_items:
+        raise InputError(f"{dataset}: no training images (only a test split?); give images of the train split or none")
+    init = Recognizer.load(config.init) if config.init else None
+    classes = init.classes if init else classes_of(train_items, tax)
+    size = init.input_size if init else config.input_size
     prefix = f"{label} " if label else ""
-    train_set = load_set(train_items, classes, config.input_size, progress, f"load {prefix}train")
-    valid_set = load_set(valid_items, classes, config.input_size, progress, f"load {prefix}valid")
-    recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), config, progress)
+    train_set = load_set(train_items, classes, size, progress, f"load {prefix}train")
+    valid_set = load_set(valid_items, classes, size, progress, f"load {prefix}valid")
+    recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), config, progress, init)
     skipped = list(train_set.skipped + valid_set.skipped)
     recognizer.metrics["dataset"] = str(dataset)
     recognizer.metrics["skipped"] = len(skipped)

@@ -155,6 +155,12 @@ def run_evaluate(args) -> int:
     return 0 if metrics["images"] else 2
 
 
+def _evidence_word(evidence: dict | None) -> str:
+    if evidence is None:
+        return "not checked"
+    return "reliable" if evidence["reliable"] else "UNRELIABLE"
+
+
 def run_calibrate(args) -> int:
     import dataclasses
 
@@ -278,8 +284,11 @@ def _recognize_folder(recognizer, folder, db, object_name, args) -> int:
     if results:
         print(
             table(
-                ((r.image, r.grasp_type, max(r.posterior.values()), r.method) for r in results),
-                ("image", "grasp type", "p(g|i,o)", "method"),
+                (
+                    (r.image, r.grasp_type, max(r.posterior.values()), r.method, _evidence_word(r.evidence))
+                    for r in results
+                ),
+                ("image", "grasp type", "p(g|i,o)", "method", "image evidence"),
             )
         )
     for s in skipped:

@@ -142,6 +142,12 @@ def test_augmentation_keeps_shape_and_range():
     y = augment(x, TrainConfig(), torch.Generator().manual_seed(0))
     assert y.shape == x.shape and float(y.min()) >= 0 and float(y.max()) <= 1
     assert not torch.equal(x, y)
+    strong = []
+    for _ in range(2):  # the strong recipe draws from torch's seeded generators: the same seed, the same images
+        torch.manual_seed(3)
+        strong.append(augment(x, TrainConfig(augment="strong"), torch.Generator().manual_seed(0)))
+    assert torch.equal(strong[0], strong[1]) and strong[0].shape == x.shape
+    assert float(strong[0].min()) >= 0 and float(strong[0].max()) <= 1 and (strong[0] - y).abs().mean() > 0.01
 
 
 def test_cli_train_and_recognize(tmp_path):

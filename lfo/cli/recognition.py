@@ -34,6 +34,13 @@ def register(commands) -> None:
     )
     p.add_argument("--freeze-backbone", action="store_true", help="train only the head (the sample code's way)")
     p.add_argument("--no-flip", action="store_true", help="no random horizontal reflection")
+    p.add_argument(
+        "--augment",
+        choices=("paper", "strong"),
+        default="paper",
+        help="paper: reflection, translation, HSV shifts; strong: also crops, TrivialAugment, JPEG, grayscale, "
+        "blur and noise (for photos unlike the renders)",
+    )
     p.add_argument("--per-type", type=integer(1), help="use at most N training images per grasp type")
     p.add_argument("--half", action="store_true", help="store the weights in float16 (half the file size)")
     p.add_argument("--quiet", action="store_true")
@@ -113,6 +120,7 @@ def run_train(args) -> int:
         weights=args.weights,
         init=args.init,
         flip=not args.no_flip,
+        augment=args.augment,
     )
     recognizer, skipped = train_on_dataset(args.dataset, config, per_type=args.per_type, progress=not args.quiet)
     for path, why in skipped[:20]:

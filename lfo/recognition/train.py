@@ -37,6 +37,7 @@ class TrainConfig:
     hue: float = 0.05  # max shift, fraction of the hue circle
     saturation: float = 0.3  # max relative change
     value: float = 0.3  # max relative change
+    augment: str = "paper"  # "strong": also crops, TrivialAugment, JPEG, grayscale, blur and noise (see augment)
 
 
 @dataclass(frozen=True)
@@ -101,7 +102,9 @@ def _hsv_to_rgb(x):
 
 
 def augment(x, config: TrainConfig, generator):
-    """Randomly reflect, translate and HSV-shift a float batch (N, 3, H, W) in [0, 1]."""
+    """Randomly reflect, translate and HSV-shift a float batch (N, 3, H, W) in [0, 1] (the
+    paper's augmentation); with ``config.augment == "strong"`` then also, per image, what a
+    model must ignore to transfer from renders to photos (:func:`_strong`)."""
     import torch
     import torch.nn.functional as F
 
@@ -123,7 +126,52 @@ def augment(x, config: TrainConfig, generator):
         hsv[:, 1] = (hsv[:, 1] * (1 + u[:, 1] * config.saturation).view(-1, 1, 1)).clamp(0, 1)
         hsv[:, 2] = (hsv[:, 2] * (1 + u[:, 2] * config.value).view(-1, 1, 1)).clamp(0, 1)
         x = _hsv_to_rgb(hsv)
+    if config.augment == "strong":
+        x = _strong(x, generator)
     return x
+
+
+def _strong(x, generator):
+    """torchvision v2 per image: a random resized crop (60-100 % of the area), TrivialAugment
+    (Müller and Hutter 2021), grayscale (p 0.1), a Gaussian blur (p 0.3); then JPEG
+    compression by PIL (quality 30-90, p 0.3) and sensor noise (sigma up to 0.04).
+    torchvision draws from torch's global generator, seeded by :func:`train`."""
+    import torch
+    from torchvision.transforms import v2
+
+    size = x.shape[-1]
+    geometry_and_colour = v2.Compose(
+        [
+            v2.RandomResizedCrop(size, scale=(0.6, 1.0), antialias=True),
+            v2.ToDtype(torch.uint8, scale=True),
+            v2.TrivialAugmentWide(),
+            v2.ToDtype(torch.float32, scale=True),
+            v2.RandomGrayscale(p=0.1),
+            v2.RandomApply([v2.GaussianBlur(5, sigma=(0.1, 2.0))], p=0.3),
+        ]
+    )
+    out = torch.stack([geometry_and_colour(image) for image in x])
+    draws = torch.rand(len(x), 2, generator=generator)
+    for i in torch.nonzero(draws[:, 0] < 0.3).flatten().tolist():
+        out[i] = _jpeg(out[i], quality=int(30 + 60 * draws[i, 1]))
+    sigma = torch.rand(len(x), 1, 1, 1, generator=generator) * 0.04
+    return (out + sigma * torch.randn(out.shape, generator=generator)).clamp(0.0, 1.0)
+
+
+def _jpeg(image, quality: int):
+    """A (3, H, W) float image in [0, 1] through PIL's JPEG encoder and decoder at ``quality``."""
+    import io
+
+    import torch
+    from PIL import Image
+
+    pixels = (image.permute(1, 2, 0).clamp(0, 1) * 255).round().byte().numpy()
+    buffer = io.BytesIO()
+    Image.fromarray(pixels).save(buffer, format="JPEG", quality=quality)
+    decoded = np.asarray(Image.open(io.BytesIO(buffer.getvalue())).convert("RGB"), dtype=np.float32) / 255.0
+    return torch.from_numpy(decoded).permute(2, 0, 1)
+
+
 
 
 def accuracy(recognizer: Recognizer, data: ImageSet) -> float:

@@ -6,7 +6,7 @@ import os
 import sys
 
 from lfo.cli.output import emit_json, table
-from lfo.cli.values import integer, positive, seed
+from lfo.cli.values import add_hand_box, integer, positive, seed
 
 
 def register(commands) -> None:
@@ -80,13 +80,7 @@ def register(commands) -> None:
         "recognize", help="grasp type of an image (or a folder), fused with the object's affordance"
     )
     p.add_argument("--image", required=True, help="image file, or a folder of images for batch inference")
-    p.add_argument(
-        "--hand-box",
-        nargs=4,
-        type=float,
-        metavar=("X0", "Y0", "X1", "Y1"),
-        help="the hand's box in the image (pixels): crop a square around it (default: the full frame)",
-    )
+    add_hand_box(p)
     group = p.add_mutually_exclusive_group()
     group.add_argument("--object", metavar="NAME", help="object name")
     group.add_argument("--instruction", metavar="TEXT", help="verbal instruction; the object is parsed from it")

@@ -6,7 +6,7 @@ import os
 import sys
 
 from lfo.cli.output import emit_json, table
-from lfo.cli.values import integer
+from lfo.cli.values import add_hand_box, integer
 
 EXIT_SIMULATION_FAILED = 6
 
@@ -21,13 +21,7 @@ def register(commands) -> None:
         "on a robot and write the skill record (YAML, or JSON for a .json name).",
     )
     p.add_argument("--image", help="first-person image of the grasping hand")
-    p.add_argument(
-        "--hand-box",
-        nargs=4,
-        type=float,
-        metavar=("X0", "Y0", "X1", "Y1"),
-        help="the hand's box in the image (pixels): crop a square around it (default: the full frame)",
-    )
+    add_hand_box(p)
     p.add_argument("--instruction", help='verbal instruction, e.g. "Pick up the mug"')
     p.add_argument(
         "--batch",

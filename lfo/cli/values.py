@@ -36,3 +36,14 @@ def positive(text: str) -> float:
 
 
 seed = integer(0, MAX_SEED)
+
+
+def add_hand_box(parser) -> None:
+    """``--hand-box X0 Y0 X1 Y1`` (recognize, teach): the hand's box in the image, in pixels."""
+    parser.add_argument(
+        "--hand-box",
+        nargs=4,
+        type=float,
+        metavar=("X0", "Y0", "X1", "Y1"),
+        help="the hand's box in the image (pixels): crop a square around it (default: the full frame)",
+    )

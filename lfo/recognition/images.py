@@ -11,6 +11,7 @@ parts outside the image are filled with its mean colour.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -24,31 +25,27 @@ BOX_MARGIN = 1.5  # the square crop around a hand box, in units of the box's lon
 def load_image(path: str | Path, size: int, hand_box: HandBox | None = None) -> np.ndarray:
     """(size, size, 3) uint8 RGB image, cropped around ``hand_box`` when given (see the module
     docstring); raises a one-line error for missing or unreadable files and bad boxes."""
-    from PIL import Image, ImageOps, UnidentifiedImageError
+    from PIL import Image, ImageOps
 
-    path = Path(path)
-    if not path.exists():
-        raise NotFoundError(f"image {path}: file does not exist")
-    if path.is_dir():
-        raise InputError(f"image {path}: is a directory, expected an image file")
-    try:
-        with Image.open(path) as im:
-            if hand_box is None:
-                im.draft("RGB", (size, size))  # JPEG: decode at the smallest scale still >= size (much faster)
-            im = ImageOps.exif_transpose(im).convert("RGB")
-            if hand_box is not None:
-                im = _around(im, hand_box, path)
-            im = im.resize((size, size), Image.Resampling.BILINEAR)
-            return np.asarray(im, dtype=np.uint8).copy()
-    except UnidentifiedImageError:
-        raise InputError(f"image {path}: not an image PIL can read (expected JPEG or PNG)") from None
-    except (OSError, ValueError, SyntaxError) as err:
-        raise InputError(f"image {path}: unreadable ({err})") from None
+    with _opened(path) as im:
+        if hand_box is None:
+            im.draft("RGB", (size, size))  # JPEG: decode at the smallest scale still >= size (much faster)
+        im = ImageOps.exif_transpose(im).convert("RGB")
+        if hand_box is not None:
+            im = _around(im, hand_box, Path(path))
+        return np.asarray(im.resize((size, size), Image.Resampling.BILINEAR), dtype=np.uint8).copy()
 
 
 def check_image(path: str | Path) -> None:
     """Raise the one-line error :func:`load_image` would, without decoding the pixels: what the
     commands call before a model loads, so a bad file is reported at once."""
+    with _opened(path) as im:
+        im.verify()
+
+
+@contextmanager
+def _opened(path: str | Path):
+    """PIL's image at ``path``; a missing, foreign or broken file is a one-line error."""
     from PIL import Image, UnidentifiedImageError
 
     path = Path(path)
@@ -58,7 +55,7 @@ def check_image(path: str | Path) -> None:
         raise InputError(f"image {path}: is a directory, expected an image file")
     try:
         with Image.open(path) as im:
-            im.verify()
+            yield im
     except UnidentifiedImageError:
         raise InputError(f"image {path}: not an image PIL can read (expected JPEG or PNG)") from None
     except (OSError, ValueError, SyntaxError) as err:

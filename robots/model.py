@@ -338,6 +338,22 @@ class Robot:
             q[i] = value
         return q
 
+    def nearest_turn(self, q: np.ndarray, reference: np.ndarray) -> np.ndarray:
+        """``q`` with each revolute arm joint moved by whole turns (2 pi rad) to the equivalent
+        angle nearest ``reference`` inside its limits: the same pose, the shortest joint motion
+        from ``reference`` (a UR joint spans two turns, so IK may land a turn away)."""
+        q = np.array(q, dtype=float)
+        for name, i in zip(self.spec.arm_joints, self.arm_q, strict=True):
+            if self.is_prismatic(name):
+                continue
+            turns = np.round((reference[i] - q[i]) / (2 * math.pi))
+            for shift in (turns, turns - np.sign(turns)):  # the nearest, else one turn less if outside
+                moved = q[i] + 2 * math.pi * shift
+                if self.lower[i] <= moved <= self.upper[i]:
+                    q[i] = moved
+                    break
+        return q
+
     def in_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:
         return not ((q < self.lower - tol).any() or (q > self.upper + tol).any())
 

@@ -174,3 +174,21 @@ def test_cli_robots():
     assert d["attach"]["parent_frame"] == "tool0"
     r = run_lfo("robots", "show", "kuka")
     assert r.returncode == 3 and "panda" in r.stderr
+
+
+def test_nearest_turn_keeps_the_pose_and_takes_the_shortest_joint_motion():
+    robot = load_robot("ur5_allegro")
+    rng = np.random.default_rng(3)
+    arm = robot.arm_q
+    for _ in range(50):
+        q = robot.home.copy()
+        q[arm] = rng.uniform(robot.lower[arm], robot.upper[arm])
+        turned = robot.nearest_turn(q, robot.home)
+        assert robot.in_limits(turned)
+        assert np.allclose(robot.fk(turned).homogeneous, robot.fk(q).homogeneous, atol=1e-9)
+        # every UR joint spanning two turns now lies within half a turn of home
+        wide = (robot.upper[arm] - robot.lower[arm]) > 2 * np.pi + 1e-9
+        assert (np.abs(turned[arm] - robot.home[arm])[wide] <= np.pi + 1e-9).all()
+    panda = load_robot("panda")  # joints spanning less than a turn are left as they are
+    q = panda.home + 0.3
+    assert np.array_equal(panda.nearest_turn(q, panda.home), q)

@@ -348,10 +348,12 @@ def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand
     home = robot.with_hand(robot.home, hand_open)
 
     def clear_from_home(q: np.ndarray) -> bool:
+        q = robot.nearest_turn(q, home)
         return world.free(q).distance >= 0 and path_clearance(joints_between(home, q), world.free)[1] is None
 
     first = steps[0].waypoints[0]
     result = solve(robot, first.pose, seed_q=home, backend=backend, rng=rank, accept=clear_from_home)
+    result = replace(result, q=robot.nearest_turn(result.q, home))
     first.q, first.ik = result.q, result
     if not result.converged:
         if result.reason != REASON_REJECTED:

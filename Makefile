@@ -27,19 +27,21 @@ FUZZ_EXAMPLES ?= 10000
 fuzz: $(STAMP)
 	FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) HYPOTHESIS_PROFILE=fuzz $(BIN)/python -m pytest tests/test_fuzz.py --hypothesis-show-statistics -q
 
-# The shipped default model (lfo/models/default.pt): render the ycb set, train on it, calibrate it.
+# The shipped default model (lfo/models/default.pt and its ONNX export default.onnx): render the
+# ycb set, train on it, calibrate it, export it.
 model: $(STAMP)
 	$(BIN)/lfo synth --set ycb --per-pair 60 --size 128 --seed 0 --out data/ycb_128px_60 --quiet
 	$(BIN)/lfo train data/ycb_128px_60/manifest.csv -o lfo/models/default.pt --size 128 --seed 0 --threads 2 --half
 	$(MAKE) calibrate
 
 # Its calibration (a minute): temperature and out-of-distribution threshold on a held-out look
-# (ycb-mimic, seed 12), feature statistics on the training look.
+# (ycb-mimic, seed 12), feature statistics on the training look; then the ONNX export.
 calibrate: $(STAMP)
 	$(BIN)/lfo synth --set ycb --per-pair 60 --size 128 --seed 0 --out data/ycb_128px_60 --quiet
 	$(BIN)/lfo synth --set ycb-mimic --per-pair 12 --size 128 --seed 12 --out data/ycb-mimic_128px_12 --quiet
 	$(BIN)/lfo calibrate lfo/models/default.pt --fit data/ycb_128px_60/manifest.csv \
 		--heldout data/ycb-mimic_128px_12/manifest.csv --threads 2 --quiet
+	$(BIN)/lfo onnx lfo/models/default.pt -o lfo/models/default.onnx
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

@@ -259,19 +259,33 @@ class _SeedTable:
     def __init__(self, robot, frame_id: int, seed: int = 12345):
         from scipy.spatial import cKDTree
 
+        from lfo_base.cache import load_arrays, store_arrays
+
+        # The table depends only on the robot's files, the frame and the seed: built once per
+        # machine (about a second), then read from the user's cache.
+        name = f"ik-seeds-{robot.digest[:24]}-{frame_id}-{seed}-{self.SIZE}.npz"
+        stored = load_arrays(name)
+        if stored is not None and {"arm", "keys"} <= stored.keys() and stored["arm"].shape == (self.SIZE, len(robot.arm_q)):
+            self.arm, keys = stored["arm"], stored["keys"]
+        else:
+            self.arm, keys = self._build(robot, frame_id, seed)
+            store_arrays(name, arm=self.arm, keys=keys)
+        self.tree = cKDTree(keys)
+
+    def _build(self, robot, frame_id: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
         rng = np.random.default_rng(seed)
         lo, hi = robot.lower[robot.arm_q], robot.upper[robot.arm_q]
         margin = 0.02 * (hi - lo)
-        self.arm = rng.uniform(lo + margin, hi - margin, size=(self.SIZE, len(robot.arm_q)))
+        arm = rng.uniform(lo + margin, hi - margin, size=(self.SIZE, len(robot.arm_q)))
         data = robot.model.createData()
         keys = np.zeros((self.SIZE, 7))
         q = robot.home.copy()
-        for i, arm in enumerate(self.arm):
-            q[robot.arm_q] = arm
+        for i, row in enumerate(arm):
+            q[robot.arm_q] = row
             pin.forwardKinematics(robot.model, data, q)
             placement = pin.updateFramePlacement(robot.model, data, frame_id)
             keys[i] = self._key(placement.translation, placement.rotation)
-        self.tree = cKDTree(keys)
+        return arm, keys
 
     def _key(self, p, R):
         return np.concatenate([p, self.ROTATION_WEIGHT * quaternion_xyzw(R)])

@@ -182,3 +182,18 @@ def test_targets_beyond_the_reach_fail_cleanly(name):
             assert not r.converged and r.reason in ("unreachable", "restarts_exhausted")
             assert np.all(np.isfinite(r.q)) and robot.in_limits(r.q)
             assert r.position_error > 0.5 * extra
+
+
+def test_the_seed_table_cache_holds_what_building_gives(tmp_path, monkeypatch):
+    from robots.ik import _SeedTable
+
+    monkeypatch.setenv("LFO_CACHE_DIR", str(tmp_path))
+    robot = load_robot("panda")
+    built = _SeedTable(robot, robot.tool_frame_id)
+    assert len(list(tmp_path.glob("ik-seeds-*.npz"))) == 1
+    cached = _SeedTable(robot, robot.tool_frame_id)
+    assert np.array_equal(built.arm, cached.arm) and np.array_equal(built.tree.data, cached.tree.data)
+    entry = next(tmp_path.glob("ik-seeds-*.npz"))
+    entry.write_bytes(entry.read_bytes()[:1000])  # a broken entry is rebuilt, not an error
+    again = _SeedTable(robot, robot.tool_frame_id)
+    assert np.array_equal(built.arm, again.arm)

@@ -61,6 +61,16 @@ def register(commands) -> None:
     p.set_defaults(run=run_calibrate)
 
     p = commands.add_parser(
+        "onnx",
+        help="export a checkpoint to ONNX, which recognize and teach run with onnxruntime (no torch)",
+        description="Write the model as ONNX (uint8 RGB images in; pooled features and logits out) with the "
+        "checkpoint's classes, prior and calibration in its metadata. The outputs equal torch's to 1e-5.",
+    )
+    p.add_argument("model", help="checkpoint (.pt) to export")
+    p.add_argument("-o", "--output", help="ONNX file to write (default: the checkpoint's name with .onnx)")
+    p.set_defaults(run=run_onnx)
+
+    p = commands.add_parser(
         "evaluate",
         help="measure the recognizer on labelled photos: accuracy, balanced accuracy, top-3, confusion, calibration",
     )
@@ -176,7 +186,7 @@ def run_calibrate(args) -> int:
     output = args.output or args.model
     check_writable(output)
     torch.set_num_threads(args.threads)
-    recognizer = Recognizer.load(args.model)
+    recognizer = Recognizer.load(args.model, runtime="torch")
     calibration = calibrate(recognizer, args.fit, args.heldout, default_taxonomy(), progress=not args.quiet)
     half = all(v.dtype == torch.float16 for v in _stored_weights(args.model))
     dataclasses.replace(recognizer, calibration=calibration).save(output, half=half)
@@ -186,6 +196,26 @@ def run_calibrate(args) -> int:
         f"{i['heldout_ece_after']:.3f}), out-of-distribution threshold {calibration.threshold:.1f} "
         f"({i['heldout_flagged']:.1%} of the {i['n_heldout']} held-out images above it)"
     )
+    return 0
+
+
+def run_onnx(args) -> int:
+    from pathlib import Path
+
+    from lfo.recognition.portable import export_onnx
+    from lfo.recognition.recognizer import Recognizer
+    from lfo_base.atomic import check_writable
+
+    output = args.output or str(Path(args.model).with_suffix(".onnx"))
+    if os.path.abspath(output) == os.path.abspath(args.model):
+        from lfo_base.errors import InputError
+
+        raise InputError(f"-o {output}: would replace the checkpoint it is exported from")
+    check_writable(output)
+    recognizer = Recognizer.load(args.model, runtime="torch")
+    export_onnx(recognizer, output, checkpoint=Path(args.model).read_bytes())
+    size = os.path.getsize(output) / 2**20
+    print(f"wrote {output}: {recognizer.backbone} {recognizer.input_size}px, {len(recognizer.classes)} classes, {size:.1f} MiB")
     return 0
 
 

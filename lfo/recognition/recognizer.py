@@ -12,6 +12,10 @@ Checkpoint (``torch.save`` of a dict, written atomically)::
     state_dict: weights (float16 when saved with half=True; loaded back as float32)
     calibration: optional {temperature, means, precision, threshold, info}
                  (:mod:`lfo.recognition.reliability`; written by ``lfo calibrate``)
+
+The same model exported to ONNX (``lfo onnx``, :mod:`lfo.recognition.portable`) runs with
+onnxruntime and no torch; the shipped default is both files, and recognition uses the ONNX
+one unless asked for torch.
 """
 
 from __future__ import annotations
@@ -31,6 +35,8 @@ from lfo_base.errors import InputError, NotFoundError
 FORMAT = "lfo-recognizer"
 VERSION = 1
 DEFAULT_MODEL = "default.pt"
+DEFAULT_ONNX = "default.onnx"
+RUNTIMES = ("auto", "torch", "onnx")
 
 
 @dataclass(frozen=True)
@@ -62,6 +68,7 @@ class Recognizer:
     metrics: dict = field(default_factory=dict)
     source: str = "<memory>"
     calibration: Calibration | None = None
+    engine: Any = None  # lfo.recognition.portable.OnnxNetwork when loaded from ONNX (then network is None)
 
     def probabilities(self, images: np.ndarray, batch: int = 64) -> np.ndarray:
         """The network's softmax for (N, H, W, 3) uint8 images of the input size: (N, C) in
@@ -82,13 +89,16 @@ class Recognizer:
 
     def features_and_logits(self, images: np.ndarray, batch: int = 64) -> tuple[np.ndarray, np.ndarray]:
         """(N, D) pooled backbone features and (N, C) logits of (N, H, W, 3) uint8 images."""
-        import torch
-
         images = np.asarray(images)
         if images.ndim == 3:
             images = images[None]
         if images.shape[1:] != (self.input_size, self.input_size, 3):
             raise InputError(f"images must be {self.input_size}x{self.input_size} RGB, got {images.shape[1:]}")
+        if self.engine is not None:
+            runs = [self.engine.run(images[start : start + batch]) for start in range(0, len(images), batch)]
+            return tuple(np.concatenate([r[i] for r in runs]).astype(np.float64) for i in (0, 1))
+        import torch
+
         net = self.network.eval()
         features, logits = [], []
         with torch.inference_mode():
@@ -136,10 +146,8 @@ class Recognizer:
                 out[taxonomy.index(gid)] = p
         return out
 
-    def save(self, path: str | Path, *, half: bool = False) -> Path:
-        import torch
-
-        state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in self.network.state_dict().items()}
+    def payload_fields(self) -> dict:
+        """The checkpoint's fields except the weights."""
         payload = {
             "format": FORMAT,
             "version": VERSION,
@@ -151,44 +159,51 @@ class Recognizer:
             "grasp_prior": dict(self.grasp_prior),
             "recipe": dict(self.recipe),
             "metrics": dict(self.metrics),
-            "state_dict": state,
         }
         if self.calibration is not None:
             payload["calibration"] = self.calibration.to_payload()
+        return payload
+
+    def save(self, path: str | Path, *, half: bool = False) -> Path:
+        import torch
+
+        if self.network is None:
+            raise InputError(f"model {self.source}: an ONNX model cannot be saved as a checkpoint; load the .pt")
+        state = {k: (v.half() if half and v.is_floating_point() else v) for k, v in self.network.state_dict().items()}
+        payload = {**self.payload_fields(), "state_dict": state}
         buffer = io.BytesIO()
         torch.save(payload, buffer)
         return write_atomic(path, buffer.getvalue())
 
     @classmethod
-    def load(cls, path: str | Path | None = None) -> Recognizer:
-        """Load a checkpoint (default: the model shipped with lfo)."""
+    def load(cls, path: str | Path | None = None, *, runtime: str = "auto") -> Recognizer:
+        """Load a model: a torch checkpoint (.pt) or its ONNX export (.onnx); by default the model
+        shipped with lfo. ``runtime`` "auto" runs an .onnx file (and the shipped default) with
+        onnxruntime and a checkpoint with torch; "torch" insists on the checkpoint (the
+        shipped one for the default), which training and calibration need."""
+        if runtime not in RUNTIMES:
+            raise InputError(f"unknown runtime {runtime!r} (choose from {', '.join(RUNTIMES)})")
+        data, name, onnx = _model_bytes(path, runtime)
+        if onnx:
+            if runtime == "torch":
+                raise InputError(f"model {name}: an ONNX model; training and calibration need the torch checkpoint (.pt)")
+            from lfo.recognition.portable import OnnxNetwork
+
+            engine = OnnxNetwork(data, name)
+            return cls._from_payload(_checked(engine.info, name, weights=False), name, None, engine)
+        return cls._from_checkpoint(data, name)
+
+    @classmethod
+    def _from_checkpoint(cls, data: bytes, name: str) -> Recognizer:
         import torch
 
         from lfo.recognition.network import build_network
 
-        if path is None:
-            source = resources.files("lfo").joinpath("models", DEFAULT_MODEL)
-            if not source.is_file():
-                raise NotFoundError("no default model is installed (train one with 'lfo train')")
-            data, name = source.read_bytes(), f"lfo/models/{DEFAULT_MODEL} (shipped default)"
-        else:
-            p = Path(path)
-            if not p.is_file():
-                if p.exists():
-                    raise InputError(f"model {p}: is a directory, expected a checkpoint file")
-                raise NotFoundError(f"model {p}: file does not exist")
-            data, name = p.read_bytes(), str(p)
         try:
             payload = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
         except Exception as err:  # a truncated or foreign file raises many kinds
             raise InputError(f"model {name}: not an lfo checkpoint ({type(err).__name__})") from None
-        if not isinstance(payload, dict) or payload.get("format") != FORMAT:
-            raise InputError(f"model {name}: not an lfo checkpoint (format {FORMAT!r} expected)")
-        if payload.get("version") != VERSION:
-            raise InputError(f"model {name}: checkpoint version {payload.get('version')!r}, this lfo reads {VERSION}")
-        missing = [k for k in ("backbone", "classes", "input_size", "mean", "std", "state_dict") if k not in payload]
-        if missing:
-            raise InputError(f"model {name}: checkpoint lacks {', '.join(missing)}")
+        payload = _checked(payload, name, weights=True)
         network = build_network(payload["backbone"], len(payload["classes"]))
         state = {k: v.float() if v.is_floating_point() else v for k, v in payload["state_dict"].items()}
         try:
@@ -197,7 +212,10 @@ class Recognizer:
             raise InputError(
                 f"model {name}: weights do not fit a {payload['backbone']} with {len(payload['classes'])} classes"
             ) from None
-        network = network.to(memory_format=torch.channels_last).eval()
+        return cls._from_payload(payload, name, network.to(memory_format=torch.channels_last).eval(), None)
+
+    @classmethod
+    def _from_payload(cls, payload: dict, name: str, network, engine) -> Recognizer:
         return cls(
             network=network,
             classes=tuple(payload["classes"]),
@@ -210,4 +228,35 @@ class Recognizer:
             metrics=dict(payload.get("metrics", {})),
             source=name,
             calibration=Calibration.from_payload(payload["calibration"]) if "calibration" in payload else None,
+            engine=engine,
         )
+
+
+def _model_bytes(path: str | Path | None, runtime: str) -> tuple[bytes, str, bool]:
+    """(the model file's bytes, its name for messages, whether it is ONNX)."""
+    if path is None:
+        shipped = resources.files("lfo").joinpath("models")
+        onnx = runtime != "torch" and shipped.joinpath(DEFAULT_ONNX).is_file()
+        source = shipped.joinpath(DEFAULT_ONNX if onnx else DEFAULT_MODEL)
+        if not source.is_file():
+            raise NotFoundError("no default model is installed (train one with 'lfo train')")
+        return source.read_bytes(), f"lfo/models/{source.name} (shipped default)", onnx
+    p = Path(path)
+    if not p.is_file():
+        if p.exists():
+            raise InputError(f"model {p}: is a directory, expected a checkpoint file")
+        raise NotFoundError(f"model {p}: file does not exist")
+    return p.read_bytes(), str(p), p.suffix.lower() == ".onnx"
+
+
+def _checked(payload, name: str, *, weights: bool) -> dict:
+    """The checkpoint's fields, after checking its format, version and required keys."""
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise InputError(f"model {name}: not an lfo checkpoint (format {FORMAT!r} expected)")
+    if payload.get("version") != VERSION:
+        raise InputError(f"model {name}: checkpoint version {payload.get('version')!r}, this lfo reads {VERSION}")
+    required = ("backbone", "classes", "input_size", "mean", "std") + (("state_dict",) if weights else ())
+    missing = [k for k in required if k not in payload]
+    if missing:
+        raise InputError(f"model {name}: checkpoint lacks {', '.join(missing)}")
+    return payload

@@ -55,11 +55,16 @@ class Calibration:
     def from_payload(cls, data: dict) -> Calibration:
         return cls(
             temperature=float(data["temperature"]),
-            means=data["means"].double().numpy(),
-            precision=data["precision"].double().numpy(),
+            means=_array(data["means"]),
+            precision=_array(data["precision"]),
             threshold=float(data["threshold"]),
             info=dict(data.get("info", {})),
         )
+
+
+def _array(values) -> np.ndarray:
+    """A stored matrix as float64: a torch tensor (checkpoints) or an array (ONNX metadata)."""
+    return values.double().numpy() if hasattr(values, "double") else np.asarray(values, dtype=np.float64)
 
 
 def softmax(logits: np.ndarray, temperature: float = 1.0) -> np.ndarray:

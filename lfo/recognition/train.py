@@ -307,7 +307,7 @@ def train_on_dataset(
         train_items = per_type_subset(train_items, per_type, seed=config.seed)
     if not train_items:
         raise InputError(f"{dataset}: no training images (only a test split?); give images of the train split or none")
-    init = Recognizer.load(config.init) if config.init else None
+    init = Recognizer.load(config.init, runtime="torch") if config.init else None
     classes = init.classes if init else classes_of(train_items, tax)
     size = init.input_size if init else config.input_size
     prefix = f"{label} " if label else ""

@@ -10,6 +10,9 @@ settle before the arm moves on. The result is a time and a velocity for every co
 
 from __future__ import annotations
 
+import sys
+import types
+
 import numpy as np
 
 VELOCITY_SCALE = 0.5  # fraction of the URDF's joint velocity limits
@@ -43,9 +46,7 @@ def _only_hand_moves(a: np.ndarray, b: np.ndarray, hand: np.ndarray) -> bool:
 
 def _topp(robot, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """TOPP-RA timing of consecutive configurations ``qs`` (M, nq), at rest at both ends."""
-    import toppra
-    import toppra.algorithm
-    import toppra.constraint
+    toppra = _import_toppra()
 
     steps = np.abs(np.diff(qs, axis=0)).max(axis=1) if len(qs) > 1 else np.zeros(0)
     keep = np.concatenate([[True], steps > 1e-9])
@@ -69,3 +70,36 @@ def _topp(robot, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     times = np.interp(s, gridpoints, t_grid)
     velocities = path(np.clip(s, 0, s[-1]), 1) * np.interp(s, gridpoints, speeds)[:, None]
     return times, velocities
+
+
+class _PyplotOnUse(types.ModuleType):
+    """Stands in for ``matplotlib.pyplot`` in toppra's namespace: the real module is imported
+    the first time toppra (a plotting helper) uses it."""
+
+    def __getattr__(self, name):
+        import importlib
+
+        if sys.modules.get("matplotlib.pyplot") is self:
+            del sys.modules["matplotlib.pyplot"]
+        return getattr(importlib.import_module("matplotlib.pyplot"), name)
+
+
+def _import_toppra():
+    """toppra, imported without loading ``matplotlib.pyplot``: toppra imports pyplot at import
+    time for plotting helpers lfo never calls, and pyplot costs a quarter of a second of every
+    ``lfo teach``. Where pyplot is already loaded, toppra gets it as usual."""
+    if "toppra" not in sys.modules and "matplotlib.pyplot" not in sys.modules:
+        placeholder = _PyplotOnUse("matplotlib.pyplot")
+        sys.modules["matplotlib.pyplot"] = placeholder
+        try:
+            import toppra
+            import toppra.algorithm
+            import toppra.constraint  # noqa: F401
+        finally:
+            if sys.modules.get("matplotlib.pyplot") is placeholder:
+                del sys.modules["matplotlib.pyplot"]
+    import toppra
+    import toppra.algorithm
+    import toppra.constraint  # noqa: F401
+
+    return toppra

@@ -1,0 +1,141 @@
+"""The recognizer as an ONNX model: exported from a checkpoint, run with onnxruntime (no torch).
+
+The graph takes (N, S, S, 3) uint8 RGB images of the model's input size and returns the pooled
+backbone features (N, D) and the logits (N, C) as float32: the normalisation is inside it, so
+a caller only resizes. The exporter folds the batch norms into the convolutions (float32
+weights, so the file is twice a float16 checkpoint's size; the outputs stay within 1e-5 of
+torch's). The checkpoint's fields except the weights (classes, input size, prior, recipe,
+metrics, calibration) and the SHA-256 of the checkpoint file travel in the model's metadata
+under the key ``lfo`` as JSON.
+"""
+
+from __future__ import annotations
+
+import base64
+import contextlib
+import hashlib
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+
+from lfo_base.atomic import write_atomic
+from lfo_base.errors import InputError
+
+METADATA_KEY = "lfo"
+OPSET = 18
+
+
+def export_onnx(recognizer, path: str | Path, *, checkpoint: bytes | None = None) -> Path:
+    """Write ``recognizer`` (a torch one) as ONNX to ``path``; ``checkpoint`` is the file it was
+    loaded from, whose digest the metadata keeps. Needs torch, onnx and onnxscript."""
+    import torch
+
+    if recognizer.network is None:
+        raise InputError(f"model {recognizer.source}: ONNX export needs a torch checkpoint (.pt)")
+    wrapper = _graph(recognizer).eval()
+    sample = torch.zeros(2, recognizer.input_size, recognizer.input_size, 3, dtype=torch.uint8)
+    with contextlib.redirect_stdout(io.StringIO()):  # the exporter prints its progress
+        program = _export(torch, wrapper, sample)
+    model = program.model_proto
+    info = _encoded(recognizer.payload_fields())
+    if checkpoint is not None:
+        info["checkpoint_sha256"] = hashlib.sha256(checkpoint).hexdigest()
+    del model.metadata_props[:]
+    entry = model.metadata_props.add()
+    entry.key, entry.value = METADATA_KEY, json.dumps(info, sort_keys=True)
+    return write_atomic(path, model.SerializeToString())
+
+
+def _export(torch, wrapper, sample):
+    return torch.onnx.export(
+        wrapper,
+        (sample,),
+        dynamo=True,
+        input_names=["images"],
+        output_names=["features", "logits"],
+        dynamic_shapes={"images": {0: torch.export.Dim("batch", min=1)}},
+        opset_version=OPSET,
+        optimize=True,  # batch norms folded into the convolutions: 1.6 times the throughput
+        verbose=False,
+    )
+
+
+def _graph(recognizer):
+    """The torch module that is exported: uint8 NHWC images in, (features, logits) out."""
+    import torch
+
+    class Graph(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.net = recognizer.network.to(memory_format=torch.contiguous_format)
+            self.register_buffer("pixel_mean", torch.tensor(recognizer.mean).view(1, 3, 1, 1))
+            self.register_buffer("pixel_std", torch.tensor(recognizer.std).view(1, 3, 1, 1))
+
+        def forward(self, images):
+            net = self.net
+            x = (images.permute(0, 3, 1, 2).float() / 255.0 - self.pixel_mean) / self.pixel_std
+            x = net.maxpool(net.relu(net.bn1(net.conv1(x))))  # torchvision's ResNet.forward, split at the pool
+            pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
+            return pooled, net.fc(pooled)
+
+    return Graph()
+
+
+def _encoded(fields: dict) -> dict:
+    """The checkpoint's fields as JSON can hold them: the calibration's matrices as base64 float32."""
+    calibration = fields.get("calibration")
+    if calibration is not None:
+        fields["calibration"] = {
+            **calibration,
+            **{k: _pack(np.asarray(calibration[k], dtype=np.float32)) for k in MATRICES},
+        }
+    return fields
+
+
+def _decoded(fields: dict) -> dict:
+    calibration = fields.get("calibration")
+    if calibration is not None:
+        fields["calibration"] = {**calibration, **{k: _unpack(calibration[k]) for k in MATRICES}}
+    return fields
+
+
+MATRICES = ("means", "precision")
+
+
+def _pack(values: np.ndarray) -> dict:
+    return {"shape": list(values.shape), "float32_base64": base64.b64encode(values.tobytes()).decode("ascii")}
+
+
+def _unpack(packed: dict) -> np.ndarray:
+    raw = base64.b64decode(packed["float32_base64"])
+    return np.frombuffer(raw, dtype=np.float32).reshape(packed["shape"]).astype(np.float64)
+
+
+class OnnxNetwork:
+    """An onnxruntime session of an exported recognizer: ``run`` gives (features, logits)."""
+
+    def __init__(self, data: bytes, name: str, threads: int | None = None):
+        import onnxruntime as ort
+
+        options = ort.SessionOptions()
+        options.log_severity_level = 3  # warnings about unused initializers are not the user's business
+        if threads:
+            options.intra_op_num_threads = threads
+        try:
+            self.session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
+        except Exception as err:  # onnxruntime raises its own kinds for a foreign or truncated file
+            raise InputError(f"model {name}: not an ONNX model onnxruntime can run ({type(err).__name__})") from None
+        meta = self.session.get_modelmeta().custom_metadata_map
+        if METADATA_KEY not in meta:
+            raise InputError(f"model {name}: an ONNX model without lfo's metadata (export it with lfo onnx)")
+        try:
+            self.info = _decoded(json.loads(meta[METADATA_KEY]))
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError):
+            raise InputError(f"model {name}: its lfo metadata is not readable") from None
+
+    def run(self, images: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(N, D) features and (N, C) logits of (N, S, S, 3) uint8 images."""
+        features, logits = self.session.run(None, {"images": np.ascontiguousarray(images, dtype=np.uint8)})
+        return features, logits

@@ -34,7 +34,7 @@ def run_demo(args) -> int:
     shot = example["image"]
 
     db = AffordanceDB.shipped()
-    teacher = Teacher(db)  # loads torch: it must come before the first offscreen GL context
+    teacher = Teacher(db)  # the recognizer (onnxruntime) loads before the first offscreen GL context
     print(heading("1. Demonstration"))
     from lfo.synth.render import GraspRenderer
 

@@ -8,7 +8,12 @@ N reachable targets: forward kinematics of uniformly random in-limit arm configu
 limits; the table also gives the 1 mm / 1 degree criterion. Times include failures.
 
 Solvers, all in this process: lfo's two backends (robots.ik: Pinocchio Levenberg-Marquardt,
-and mink with its limits), and the peers with their default settings (task costs, gains,
+and mink with its limits); lfo's batch API (robots.batch_ik: all N targets in one call,
+seeded from the seed table, no time budget; its time is the call's over N, so it has no
+median or p95); the Pinocchio backend with a self-collision check of every converged
+configuration (lfo-collision: a check costs about 10 us on the Panda and 0.4 ms on the
+UR5 + Allegro, but a random target whose every solution collides uses the whole budget, and
+its success column counts the pose alone); and the peers with their default settings (task costs, gains,
 damping) in the loop their documentation shows, given the same random restarts:
 pink (pin-pink, QP on Pinocchio, DAQP) and plain mink (QP on MuJoCo, DAQP, its
 ConfigurationLimit only). Ratios are mean times against the fastest peer.
@@ -56,6 +61,46 @@ def lfo_solver(backend):
         return result.q
 
     return run
+
+
+def lfo_collision_solver():
+    from robots.collision import CollisionWorld
+    from robots.ik import solve
+
+    worlds = {}
+
+    def run(robot, frame, target, budget, rng):
+        # As lfo_solver, with every converged configuration checked for self-collision (coal, the
+        # SRDF's disabled pairs) and refused when two links overlap: what the planner's check costs.
+        world = worlds.setdefault(robot.name, CollisionWorld(robot, []))
+        accept = lambda q: world.check(q).distance >= 0  # noqa: E731
+        result = solve(robot, target, frame=frame, time_budget=budget, max_restarts=10**9, rng=rng, accept=accept)
+        return result.q
+
+    return run
+
+
+def measure_batch(robot, frame, frame_id, goals, seed):
+    """The batch API on every target at once: per-target time is the whole call over N."""
+    from robots.batch_ik import solve_batch
+
+    solve_batch(robot, goals[:16], frame=frame, rng=seed)  # warm: chain, seed table
+    start = time.perf_counter()
+    result = solve_batch(robot, goals, frame=frame, rng=seed)
+    per_target = (time.perf_counter() - start) / len(goals) * 1e3
+    strict, loose = [], []
+    for q, target in zip(result.q, goals, strict=True):
+        err = pose_error(robot, frame_id, q, target)
+        inside = robot.in_limits(q)
+        strict.append(inside and np.linalg.norm(err) <= 1e-5)
+        loose.append(inside and np.linalg.norm(err[:3]) <= 1e-3 and np.linalg.norm(err[3:]) <= np.radians(1.0))
+    return {
+        "success": float(np.mean(strict)),
+        "success_1mm_1deg": float(np.mean(loose)),
+        "mean_ms": per_target,
+        "median_ms": float("nan"),
+        "p95_ms": float("nan"),
+    }
 
 
 def pink_solver():
@@ -171,7 +216,7 @@ def main() -> None:
     parser.add_argument("--robots", default="panda,ur5")
     parser.add_argument("--budget", type=float, default=0.005, help="seconds per solve (default 0.005)")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--solvers", default="lfo-pinocchio,lfo-mink,pink,mink")
+    parser.add_argument("--solvers", default="lfo-pinocchio,lfo-batch,lfo-collision,lfo-mink,pink,mink")
     args = parser.parse_args()
 
     from robots.model import load_robot
@@ -179,6 +224,7 @@ def main() -> None:
     solvers = {
         "lfo-pinocchio": lfo_solver("pinocchio"),
         "lfo-mink": lfo_solver("mink"),
+        "lfo-collision": lfo_collision_solver(),
         "pink": pink_solver(),
         "mink": mink_solver(),
     }
@@ -190,7 +236,9 @@ def main() -> None:
         goals = targets(robot, frame_id, args.n, args.seed)
         lfo_solver("pinocchio")(robot, frame, goals[0], args.budget, np.random.default_rng(0))  # build seed tables
         rows = {
-            s: measure(robot, frame, frame_id, goals, solvers[s], args.budget, args.seed)
+            s: measure_batch(robot, frame, frame_id, goals, args.seed)
+            if s == "lfo-batch"
+            else measure(robot, frame, frame_id, goals, solvers[s], args.budget, args.seed)
             for s in args.solvers.split(",")
         }
         fastest = min((rows[p]["mean_ms"] for p in peers if p in rows), default=None)

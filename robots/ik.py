@@ -28,7 +28,6 @@ import pinocchio as pin
 
 from lfo_base.errors import InputError
 from lfo_base.mj import import_mujoco
-from lfo_base.poses import quaternion_xyzw
 from robots import IK_BACKENDS, IK_RESTARTS
 
 TOLERANCE = 1e-5  # pose error norm (log6: m and rad mixed), the TRAC-IK criterion
@@ -186,32 +185,30 @@ class PinocchioIK:
     def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float | None):
         tol2 = tolerance * tolerance
         jac, err = self._jacobian_error(q, target)
-        cost = float(err @ err)
+        cost = float(err.dot(err))
         damping = 1e-4
         rejected = 0
-        arm_q, lo, hi, posv = self.arm_q, self.lo, self.hi, self._posv
+        arm_q, lo, hi, posv, eye = self.arm_q, self.lo, self.hi, self._posv, self._eye
         clock = time.perf_counter
+        jjt = jac @ jac.T  # kept while steps are rejected: only the damping changes
         for it in range(iterations):
             if cost <= tol2:
                 return q, err, it, True
             if deadline is not None and clock() > deadline:
                 return q, err, it, False
-            normal = jac @ jac.T
-            normal.flat[::7] += damping
             arm = q[arm_q]
-            trial = arm + jac.T @ posv(normal, err)[1]
+            trial = arm + jac.T @ posv(jjt + damping * eye, err)[1]
             hit = (trial < lo) | (trial > hi)
             if hit.any():  # one active-set pass: freeze the joints a full step would push past a limit
                 jf = jac * ~hit
-                normal = jf @ jf.T
-                normal.flat[::7] += damping
-                trial = np.minimum(np.maximum(arm + jf.T @ posv(normal, err)[1], lo), hi)
+                trial = np.minimum(np.maximum(arm + jf.T @ posv(jf @ jf.T + damping * eye, err)[1], lo), hi)
             candidate = q.copy()
             candidate[arm_q] = trial
             new_jac, new_err = self._jacobian_error(candidate, target)
-            new_cost = float(new_err @ new_err)
+            new_cost = float(new_err.dot(new_err))
             if new_cost < cost:
                 q, jac, err, cost = candidate, new_jac, new_err, new_cost
+                jjt = jac @ jac.T
                 damping = max(damping * 0.1, 1e-10)
                 rejected = 0
             else:
@@ -288,7 +285,10 @@ class _SeedTable:
         return arm, keys
 
     def _key(self, p, R):
-        return np.concatenate([p, self.ROTATION_WEIGHT * quaternion_xyzw(R)])
+        quaternion = pin.Quaternion(R).coeffs()  # x, y, z, w; of the two signs, the one with w >= 0
+        if quaternion[3] < 0:
+            quaternion = -quaternion
+        return np.concatenate([p, self.ROTATION_WEIGHT * quaternion])
 
     def nearest(self, p, R) -> np.ndarray:
         """(K, n_arm) arm configurations whose poses are nearest (p, R), nearest first."""

@@ -6,8 +6,9 @@ Renders a small set of demonstration images (ycb-mimic, 128 px) once, then times
 `Teacher.teach` on each (instruction "Pick up the <object>"), split into parsing, the CNN
 forward, fusion, planning (strategy + IK for every waypoint) and writing the record.
 Target: everything except the CNN adds at most 20 % on top of it (the median ratio).
-Then `lfo teach --batch` on the same demonstrations with 1 and 2 worker processes
-(start-up included: each worker loads torch and the model).
+Then `lfo teach --batch` on the same demonstrations with 1 and 2 workers, on local
+processes and on Ray actors (a Ray instance started by the command), with the physics
+check on and off (start-up included: each worker loads the ONNX model and the robots once).
 """
 
 from __future__ import annotations
@@ -67,31 +68,22 @@ def main() -> None:
         manifest.write_text("image,instruction\n" + "".join(f"{i},{t}\n" for i, t in demos))
         lfo = Path(sys.executable).with_name("lfo")
         print(f"\nlfo teach --batch, {len(demos)} demonstrations (start-up included)")
-        for workers in (1, 2):
-            out = Path(tmp) / f"batch{workers}"
-            start = time.perf_counter()
-            done = subprocess.run(
-                [
-                    str(lfo),
-                    "teach",
-                    "--batch",
-                    str(manifest),
-                    "-o",
-                    str(out),
-                    "--robot",
-                    args.robot,
-                    "--workers",
-                    str(workers),
-                    "--json",
-                ],
-                capture_output=True,
-                text=True,
-                check=True,
-            )
-            wall = time.perf_counter() - start
-            summary = json.loads(done.stdout)
-            print(f"  {workers} worker(s): {wall:6.1f} s, {(summary['done'] + summary['infeasible']) / wall:5.2f} demonstrations/s")
-
+        print(f"{'engine':7s} {'physics':8s} {'workers':>7s} {'wall s':>7s} {'demos/s':>8s} {'vs 1 worker':>12s}")
+        for engine in ("local", "ray"):
+            for physics in (True, False):
+                one = None
+                for workers in (1, 2):
+                    out = Path(tmp) / f"batch_{engine}_{physics}_{workers}"
+                    command = [str(lfo), "teach", "--batch", str(manifest), "-o", str(out), "--robot", args.robot]
+                    command += ["--workers", str(workers), "--engine", engine, "--json"]
+                    command += [] if physics else ["--no-physics"]
+                    start = time.perf_counter()
+                    done = subprocess.run(command, capture_output=True, text=True, check=True)
+                    wall = time.perf_counter() - start
+                    summary = json.loads(done.stdout)
+                    rate = (summary["done"] + summary["infeasible"]) / wall
+                    one = one or rate
+                    print(f"{engine:7s} {'on' if physics else 'off':8s} {workers:7d} {wall:7.1f} {rate:8.2f} {rate / one:12.2f}")
 
 if __name__ == "__main__":
     main()

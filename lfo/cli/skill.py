@@ -6,7 +6,7 @@ import os
 import sys
 
 from lfo.cli.output import emit_json, table
-from lfo.cli.values import add_hand_box, integer
+from lfo.cli.values import add_engine, add_hand_box, integer
 
 EXIT_SIMULATION_FAILED = 6
 
@@ -38,7 +38,8 @@ def register(commands) -> None:
     p.add_argument("--grasp-type", help="skip recognition and use this grasp type")
     p.add_argument("--db", metavar="FILE", help="affordance database")
     p.add_argument("-o", "--output", help="record file (single) or folder (--batch)")
-    p.add_argument("--workers", type=integer(1), default=1, help="processes for --batch")
+    p.add_argument("--workers", type=integer(1), default=1, help="--batch: worker processes (or Ray actors)")
+    add_engine(p)
     p.add_argument("--limit", type=integer(1), help="--batch: only the first N demonstrations")
     p.add_argument("--json", action="store_true", help="print the record (single) or the summary (batch)")
     p.add_argument(
@@ -246,35 +247,33 @@ def _done(item: dict, record, target: str) -> dict:
     return row
 
 
-def _teach_item(job):
+def _teach_item(job) -> tuple[dict, str | None]:
+    """(the summary row, the record's YAML text or None): a worker teaches, the caller writes, so
+    a worker on another machine needs no access to the output folder."""
     import time
 
-    from lfo.skill.record import save_record
     from lfo.skill.scene import default_scene, scene_from_pose
     from lfo_base.errors import LfoError
+    from lfo_base.yamlio import dump_yaml
 
-    item, out, kind, timings = job
-    target = os.path.join(out, item["name"] + ".yaml")
+    item, kind, timings, physics = job
+    target = item["name"] + ".yaml"
     try:  # one bad demonstration is recorded in the summary and never stops the batch
         scene = scene_from_pose(item["object_pose"]) if item["object_pose"] else default_scene()
         result = _batch_teacher.teach(
-            item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings
+            item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings, physics=physics
         )
         start = time.perf_counter()
-        save_record(result.record, target)
+        text = dump_yaml(result.record.to_data())
         row = _done(item, result.record, target)
         if timings:
             row["seconds"] = {**result.timings.as_dict(), "writing": round(time.perf_counter() - start, 6)}
-        return row
+        return row, text
     except LfoError as err:
-        return {"name": item["name"], "image": item["image"], "status": "failed", "error": str(err)}
+        return {"name": item["name"], "image": item["image"], "status": "failed", "error": str(err)}, None
     except Exception as err:  # an lfo bug on this item: keep going, say so
-        return {
-            "name": item["name"],
-            "image": item["image"],
-            "status": "failed",
-            "error": f"internal error: {type(err).__name__}: {err}",
-        }
+        error = f"internal error: {type(err).__name__}: {err}"
+        return {"name": item["name"], "image": item["image"], "status": "failed", "error": error}, None
 
 
 def _check_batch_config(args) -> None:
@@ -284,6 +283,7 @@ def _check_batch_config(args) -> None:
     from lfo_base.atomic import check_same_arguments, write_atomic
 
     config = {"batch": os.path.abspath(args.batch), "robot": args.robot, "model": args.model, "kind": args.kind}
+    config["physics"] = not args.no_physics
     config["db"] = args.db or os.environ.get("LFO_AFFORDANCE_DB")
     check_same_arguments(args.output, "batch.json", config, config, flag="-o", verb="taught")
     write_atomic(os.path.join(args.output, "batch.json"), json.dumps(config, indent=2) + "\n", backup=False)
@@ -291,17 +291,18 @@ def _check_batch_config(args) -> None:
 
 def _teach_batch(args) -> int:
     import json
-    from concurrent.futures import ProcessPoolExecutor
-    from multiprocessing import get_context
+    import time
 
     from tqdm import tqdm
 
     from lfo.skill.record import load_record
     from lfo_base.atomic import remove_unfinished, write_atomic
     from lfo_base.errors import InputError, LfoError
+    from lfo_base.jobs import check_engine, map_jobs
 
     if not args.output:
         raise InputError("--batch needs -o OUTDIR")
+    check_engine(args.engine, args.address)
     if os.path.exists(args.output) and not os.path.isdir(args.output):
         raise InputError(f"-o {args.output}: exists and is not a folder")
     items = _batch_items(args.batch, args.robot, args.limit)
@@ -323,21 +324,19 @@ def _teach_batch(args) -> int:
     unfinished = remove_unfinished(args.output)
     if todo and os.path.exists(summary_path):  # a summary marks a finished batch; keep the old one as .bak
         os.replace(summary_path, summary_path + ".bak")
-    jobs = [(item, args.output, args.kind, args.timings) for item in todo]
+    jobs = [(item, args.kind, args.timings, not args.no_physics) for item in todo]
     bar = tqdm(total=len(jobs), desc="teach", unit="demo", disable=args.json, dynamic_ncols=True)
-    if args.workers <= 1:
-        _init_batch(args.db, args.model)
-        for job in jobs:
-            r = _teach_item(job)
-            results[r["name"]] = r
-            bar.update(1)
-    else:
-        with ProcessPoolExecutor(
-            args.workers, mp_context=get_context("spawn"), initializer=_init_batch, initargs=(args.db, args.model)
-        ) as pool:
-            for r in pool.map(_teach_item, jobs):
-                results[r["name"]] = r
-                bar.update(1)
+    runs = map_jobs(
+        _teach_item, jobs, workers=args.workers, engine=args.engine, address=args.address, init=_init_batch, initargs=(args.db, args.model)
+    )
+    for row, text in runs:
+        if text is not None:
+            start = time.perf_counter()
+            write_atomic(os.path.join(args.output, row["record"]), text)
+            if "seconds" in row:
+                row["seconds"]["writing"] = round(row["seconds"]["writing"] + time.perf_counter() - start, 6)
+        results[row["name"]] = row
+        bar.update(1)
     bar.close()
     ordered = [results[i["name"]] for i in items]
     counts = {status: sum(r["status"] == status for r in ordered) for status in ("done", "infeasible", "failed")}

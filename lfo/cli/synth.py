@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-from lfo.cli.values import integer, seed
+from lfo.cli.values import add_engine, integer, seed
 
 
 def register(commands) -> None:
@@ -22,7 +22,8 @@ def register(commands) -> None:
     p.add_argument("--per-pair", type=integer(1), default=20, help="images per (object, grasp type) pair (default 20)")
     p.add_argument("--size", type=integer(16, 1024), default=128, help="image size in pixels (default 128)")
     p.add_argument("--seed", type=seed, default=0, help="random seed (default 0)")
-    p.add_argument("--workers", type=integer(1), default=min(2, os.cpu_count() or 1), help="render processes")
+    p.add_argument("--workers", type=integer(1), default=min(2, os.cpu_count() or 1), help="render processes (or Ray actors)")
+    add_engine(p)
     p.add_argument("--splits", help="split fractions, e.g. train=0.8,valid=0.2 (default: the set's)")
     p.add_argument("--db", metavar="FILE", help="affordance database whose support is rendered")
     p.add_argument("--preview", action="store_true", help="write one contact sheet PNG to --out instead")
@@ -41,6 +42,9 @@ def run_synth(args) -> int:
         print(f"wrote {path}")
         return 0
     from lfo.synth.run import render_set
+    from lfo_base.jobs import check_engine
+
+    check_engine(args.engine, args.address)
 
     report = render_set(
         args.set,
@@ -52,6 +56,8 @@ def run_synth(args) -> int:
         splits=args.splits,
         progress=not args.quiet,
         db=db,
+        engine=args.engine,
+        address=args.address,
     )
     rate = report.rendered / report.seconds if report.seconds > 0 and report.rendered else 0.0
     print(

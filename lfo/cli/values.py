@@ -47,3 +47,18 @@ def add_hand_box(parser) -> None:
         metavar=("X0", "Y0", "X1", "Y1"),
         help="the hand's box in the image (pixels): crop a square around it (default: the full frame)",
     )
+
+
+def add_engine(parser) -> None:
+    """``--engine local|ray`` and ``--address ADDR`` (teach --batch, synth): who runs the workers."""
+    parser.add_argument(
+        "--engine",
+        choices=("local", "ray"),
+        default="local",
+        help="local: worker processes on this machine (default); ray: Ray actors (see --address)",
+    )
+    parser.add_argument(
+        "--address",
+        metavar="ADDR",
+        help="--engine ray: the Ray cluster to join (host:port from 'ray start --head'); default: start one here",
+    )

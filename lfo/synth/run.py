@@ -16,14 +16,13 @@ import csv
 import io
 import json
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 
 from lfo import __version__
 from lfo_base.atomic import check_same_arguments, remove_unfinished, write_atomic
 from lfo_base.errors import InputError
+from lfo_base.jobs import map_jobs
 
 CHUNK = 16
 MANIFEST = "manifest.csv"
@@ -78,11 +77,11 @@ def _init_worker(size: int) -> None:
     _worker = GraspRenderer(size)
 
 
-def _render_chunk(args) -> int:
-    spec, out, items = args
-    for item in items:
-        write_atomic(Path(out) / item.relpath, _png(_worker.render(item, spec)), backup=False)
-    return len(items)
+def _render_chunk(args) -> list[tuple[str, bytes]]:
+    """(relative path, PNG bytes) of each item: the caller writes them, so a worker on another
+    machine needs no access to the output folder."""
+    spec, items = args
+    return [(item.relpath, _png(_worker.render(item, spec))) for item in items]
 
 
 def render_set(
@@ -96,8 +95,11 @@ def render_set(
     splits: str | None = None,
     progress: bool = True,
     db=None,
+    engine: str = "local",
+    address: str | None = None,
 ) -> RunReport:
-    """Render every image of ``set_name`` (``per_pair`` per object and grasp type) into ``out``."""
+    """Render every image of ``set_name`` (``per_pair`` per object and grasp type) into ``out``
+    with ``workers`` renderers of ``engine`` (:func:`lfo_base.jobs.map_jobs`)."""
     from lfo_base.gl import select_backend
 
     if not 16 <= size <= MAX_SIZE:
@@ -129,21 +131,16 @@ def render_set(
     if todo:  # the manifest marks a finished set: no manifest while images are missing
         (out / MANIFEST).unlink(missing_ok=True)
     start = time.perf_counter()
-    chunks = [(spec, str(out), todo[k : k + CHUNK]) for k in range(0, len(todo), CHUNK)]
+    chunks = [(spec, todo[k : k + CHUNK]) for k in range(0, len(todo), CHUNK)]
     bar = _progress(len(todo), f"synth {set_name}", progress)
-    if workers == 1:
-        _init_worker(size)
-        try:
-            for chunk in chunks:
-                bar.update(_render_chunk(chunk))
-        finally:
+    try:
+        for rendered in map_jobs(_render_chunk, chunks, workers=workers, engine=engine, address=address, init=_init_worker, initargs=(size,)):
+            for relpath, png in rendered:
+                write_atomic(out / relpath, png, backup=False)
+            bar.update(len(rendered))
+    finally:
+        if _worker is not None and workers == 1 and engine == "local":
             _worker.close()
-    else:
-        with ProcessPoolExecutor(
-            workers, mp_context=get_context("spawn"), initializer=_init_worker, initargs=(size,)
-        ) as pool:
-            for done in pool.map(_render_chunk, chunks):
-                bar.update(done)
     bar.close()
     write_manifest(out / MANIFEST, items)
     return RunReport(len(items), len(todo), len(items) - len(todo), time.perf_counter() - start, out, unfinished)

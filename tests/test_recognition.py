@@ -201,3 +201,27 @@ def test_cli_train_and_recognize(tmp_path):
     assert r.returncode == 3 and "does not exist" in r.stderr
     r = run_lfo("recognize", "--image", str(image), "--model", str(root / "train" / "Tripod" / "broken_0.png"))
     assert r.returncode == 2 and "not an lfo checkpoint" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.slow
+def test_training_under_torchrun_on_two_processes(tmp_path):
+    """torchrun with 2 CPU processes (gloo): one checkpoint, written once, in the usual format."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from conftest import LFO, user_env
+
+    images = tmp_path / "images"
+    done = run_lfo("synth", "--set", "ycb", "--per-pair", "1", "--size", "32", "--quiet", "--out", str(images))
+    assert done.returncode == 0, done.stderr
+    torchrun = Path(sys.executable).with_name("torchrun")
+    command = [str(torchrun), "--nproc-per-node", "2", "--no-python", str(LFO), "train", str(images / "manifest.csv")]
+    command += ["-o", str(tmp_path / "ddp.pt"), "--size", "32", "--epochs", "2", "--threads", "1", "--quiet"]
+    done = subprocess.run(command, capture_output=True, text=True, env=user_env(), timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.count("wrote ") == 1  # process 0 reports and writes
+    model = Recognizer.load(tmp_path / "ddp.pt")
+    assert model.metrics["processes"] == 2 and model.recipe["processes"] == 2
+    assert [h["epoch"] for h in model.metrics["history"]] == [1, 2]
+    assert model.metrics["n_train"] + model.metrics["n_valid"] == 53

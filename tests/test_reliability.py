@@ -95,7 +95,7 @@ def test_tiny_mass_on_the_support_counts_as_outside_it(shipped):
 
 
 def test_calibration_is_kept_in_the_checkpoint_and_the_cli_says_unreliable(shipped, tmp_path):
-    path = shipped.save(tmp_path / "copy.pt", half=True)
+    path = Recognizer.load(runtime="torch").save(tmp_path / "copy.pt", half=True)
     again = Recognizer.load(path)
     assert again.calibration.threshold == pytest.approx(shipped.calibration.threshold)
     np.testing.assert_allclose(again.calibration.precision, shipped.calibration.precision, rtol=1e-6)

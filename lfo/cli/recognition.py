@@ -127,6 +127,10 @@ def run_train(args) -> int:
         augment=args.augment,
     )
     recognizer, skipped = train_on_dataset(args.dataset, config, per_type=args.per_type, progress=not args.quiet)
+    from lfo.recognition.distributed import current_world
+
+    if not current_world().main:  # under torchrun, process 0 reports and writes
+        return 0
     for path, why in skipped[:20]:
         print(f"lfo: skipped {path}: {why}", file=sys.stderr)
     classes = recognizer.classes

@@ -100,14 +100,15 @@ class Recognizer:
         import torch
 
         net = self.network.eval()
+        device = next(net.parameters()).device  # a GPU while training there
         features, logits = [], []
         with torch.inference_mode():
             for start in range(0, len(images), batch):
-                x = self.normalise(torch.from_numpy(images[start : start + batch]))
+                x = self.normalise(torch.from_numpy(images[start : start + batch])).to(device)
                 x = net.maxpool(net.relu(net.bn1(net.conv1(x))))  # torchvision's ResNet.forward, split at the pool
                 pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
-                features.append(pooled.numpy())
-                logits.append(net.fc(pooled).numpy())
+                features.append(pooled.cpu().numpy())
+                logits.append(net.fc(pooled).cpu().numpy())
         return np.concatenate(features).astype(np.float64), np.concatenate(logits).astype(np.float64)
 
     def normalise(self, images_uint8):

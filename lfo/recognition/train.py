@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from lfo.recognition import distributed
 from lfo.recognition.network import IMAGENET_MEAN, IMAGENET_STD, build_network
 from lfo.recognition.recognizer import Recognizer
 from lfo_base.errors import InputError
@@ -199,10 +200,15 @@ def train(
         raise InputError("no training images")
     if len(set(train_set.labels.tolist())) < 2:
         raise InputError("training needs images of at least two grasp types")
+    world = distributed.current_world()
+    device = distributed.start(world)
+    progress = progress and world.main
     if config.threads:
         torch.set_num_threads(config.threads)
-    torch.manual_seed(config.seed)
-    generator = torch.Generator().manual_seed(config.seed)
+    torch.manual_seed(config.seed + world.rank)
+    generator = torch.Generator().manual_seed(config.seed)  # the epochs' order: the same in every process
+    # augmentation draws: one stream alone (the single-process recipe), one per process under torchrun
+    draws = generator if not world.distributed else torch.Generator().manual_seed(config.seed + 7919 * (world.rank + 1))
     if init is not None:
         network = init.network
         for name, param in network.named_parameters():
@@ -217,6 +223,13 @@ def train(
         recognizer = Recognizer(
             network, tuple(classes), config.input_size, config.backbone, IMAGENET_MEAN, IMAGENET_STD, dict(grasp_prior)
         )
+    if device is not None:
+        network.to(device)
+    model = network
+    if world.distributed:  # averages the gradients; rank 0's weights are everyone's at the start
+        from torch.nn.parallel import DistributedDataParallel
+
+        model = DistributedDataParallel(network)
     params = [p for p in network.parameters() if p.requires_grad]
     optimiser = torch.optim.Adam(params, lr=config.lr)
     images = torch.from_numpy(train_set.images)
@@ -231,7 +244,7 @@ def train(
             for module in network.modules():
                 if isinstance(module, torch.nn.BatchNorm2d):
                     module.eval()
-        order = torch.randperm(len(labels), generator=generator)
+        order = torch.randperm(len(labels), generator=generator)[world.rank :: world.size]
         total_loss, correct, seen = 0.0, 0, 0
         batches = range(0, len(order), config.batch_size)
         bar = tqdm(
@@ -245,11 +258,13 @@ def train(
         for b in bar:
             idx = order[b : b + config.batch_size]
             x = images[idx].permute(0, 3, 1, 2).float().div_(255.0)
-            x = augment(x, config, generator)
+            x = augment(x, config, draws)
             x = ((x - mean) / std).contiguous(memory_format=torch.channels_last)
             y = labels[idx]
+            if device is not None:
+                x, y = x.to(device), y.to(device)
             optimiser.zero_grad()
-            logits = network(x)
+            logits = model(x)
             loss = torch.nn.functional.cross_entropy(logits, y)
             loss.backward()
             optimiser.step()
@@ -258,7 +273,8 @@ def train(
             seen += len(y)
             bar.set_postfix(loss=f"{total_loss / seen:.3f}", acc=f"{correct / seen:.3f}")
         bar.close()
-        valid_acc = accuracy(recognizer, valid_set)
+        total_loss, correct, seen = distributed.summed([total_loss, correct, seen], world)
+        valid_acc = distributed.from_main(accuracy(recognizer, valid_set) if world.main else 0.0, world)
         history.append(
             {"epoch": epoch, "loss": total_loss / seen, "train_accuracy": correct / seen, "valid_accuracy": valid_acc}
         )
@@ -276,8 +292,11 @@ def train(
             if stale >= config.patience:
                 break
     network.load_state_dict(best_state)
-    network.eval()
+    network.to("cpu").eval()
+    distributed.finish(world)
     recognizer.recipe = {"optimiser": "Adam", **asdict(config)}
+    if world.distributed:
+        recognizer.recipe["processes"] = world.size  # each took batch_size images per step
     recognizer.metrics = {
         "valid_accuracy": best_acc,
         "best_epoch": best_epoch,
@@ -286,6 +305,7 @@ def train(
         "n_train": int(len(train_set.labels)),
         "n_valid": int(len(valid_set.labels)),
         "threads": torch.get_num_threads(),
+        "processes": world.size,
         "history": history,
     }
     return recognizer
@@ -311,8 +331,9 @@ def train_on_dataset(
     classes = init.classes if init else classes_of(train_items, tax)
     size = init.input_size if init else config.input_size
     prefix = f"{label} " if label else ""
-    train_set = load_set(train_items, classes, size, progress, f"load {prefix}train")
-    valid_set = load_set(valid_items, classes, size, progress, f"load {prefix}valid")
+    shown = progress and distributed.current_world().main
+    train_set = load_set(train_items, classes, size, shown, f"load {prefix}train")
+    valid_set = load_set(valid_items, classes, size, shown, f"load {prefix}valid")
     recognizer = train(train_set, valid_set, classes, prior_of(train_items, classes), config, progress, init)
     skipped = list(train_set.skipped + valid_set.skipped)
     recognizer.metrics["dataset"] = str(dataset)

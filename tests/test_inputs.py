@@ -99,6 +99,7 @@ def files(tmp_path_factory):
         "LATIN1.json": b'{"caf\xe9": 1}',
         "JUNK.png": rng.bytes(2000),
         "JUNK.pt": rng.bytes(2000),
+        "JUNK.onnx": rng.bytes(2000),
         "NAN.json": b'{"tripod": NaN, "power_sphere": 0.5}',
         "NEGATIVE.json": b'{"tripod": -1.0, "power_sphere": 2.0}',
         "ZEROS.json": b'{"tripod": 0, "power_sphere": 0}',

@@ -95,11 +95,12 @@ def rotation_z_to(direction: Sequence[float]) -> np.ndarray:
 def frame_from_axes(x_axis: Sequence[float], y_axis: Sequence[float]) -> np.ndarray:
     """(3, 3) rotation whose columns are ``x_axis``, ``y_axis`` made orthogonal to it, and their cross product."""
     x = np.asarray(x_axis, dtype=float)
-    x = x / np.linalg.norm(x)
+    x = x / math.sqrt(x.dot(x))
     y = np.asarray(y_axis, dtype=float)
     y = y - y.dot(x) * x
-    y = y / np.linalg.norm(y)
-    return np.column_stack([x, y, np.cross(x, y)])
+    y = y / math.sqrt(y.dot(y))
+    z = [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]  # np.cross costs 15 us
+    return np.array([[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]])
 
 
 def rotation_distance(a, b) -> float:

@@ -543,9 +543,21 @@ def _spec_from_urdf(urdf: Path, geometry: bool = False, inertia: bool = False):
         return mujoco.MjSpec.from_file(str(path))
 
 
+_specs: dict[tuple, tuple] = {}
+
+
 def robot_spec(spec: RobotSpec, geometry: bool = False, inertia: bool = False):
     """(MjSpec, hand prefix) of the robot, hand attached; ``geometry`` keeps the collision shapes
-    (to collide and draw), ``inertia`` the URDF's masses (for physics)."""
+    (to collide and draw), ``inertia`` the URDF's masses (for physics). The caller may edit the
+    spec: it is a copy of one parsed once per robot content (every plan builds worlds from it)."""
+    key = (spec.digest, geometry, inertia)
+    if key not in _specs:
+        _specs[key] = _parsed_spec(spec, geometry, inertia)
+    parsed, prefix = _specs[key]
+    return parsed.copy(), prefix
+
+
+def _parsed_spec(spec: RobotSpec, geometry: bool, inertia: bool):
     arm = _spec_from_urdf(spec.urdf, geometry, inertia)
     prefix = ""
     if spec.attach is not None:

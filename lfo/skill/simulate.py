@@ -111,6 +111,9 @@ class PhysicsScene:
         self.supports = frozenset({TABLE, *(o.name for o in scene.objects)})  # what the object may rest on
         self.owner = _owners(self.model, prefix, mujoco, self.supports)
         self.contact_links = contact_links
+        self.owner_names = sorted(set(self.owner))
+        self.owner_index = np.array([self.owner_names.index(o) for o in self.owner], dtype=int)
+        self.contact_kinds = _contact_kinds(self.owner_names, self.supports, contact_links)
 
     def _add_actuators(self, spec, robot, prefix: str, efforts: dict[str, float], mujoco) -> None:
         """A position servo on every arm and hand joint, its force within the joint's effort."""
@@ -367,7 +370,7 @@ class _Run:
         before = p.object_pose()
         hand = self.hand_index
         for t in np.arange(0.0, times[-1] + TICK, TICK):
-            target = np.array([np.interp(t, times, positions[:, i]) for i in range(positions.shape[1])])
+            target = _interpolated(t, times, positions)
             if change is not None and step.skill is Skill.GRASP and t >= times[change - 1]:
                 ramp = min(1.0, (t - times[change - 1]) / DWELL)  # close at a finger's pace, not in one jump
                 target[hand] = positions[change - 1, hand] + ramp * (self.closed[hand] - positions[change - 1, hand])
@@ -420,20 +423,28 @@ class _Run:
         return True, StepOutcome(kind.value, problem is None, checks, problem)
 
     def _watch(self, seconds: float) -> None:
-        """Step the physics ``seconds``, noting the deepest penetration and the unplanned contacts."""
+        """Step the physics ``seconds``, noting the deepest penetration and the unplanned contacts
+        (each contact classified by its owners' pair, :func:`_contact_kinds`)."""
         p = self.physics
+        mj, model, data, kinds, index = p._mj, p.model, p.data, p.contact_kinds, p.owner_index
         for _ in range(max(1, round(seconds / TIMESTEP))):
-            p._mj.mj_step(p.model, p.data)
-            for a, b, dist in p.contacts():
-                pair = {a, b}
-                if OBJECT in pair and pair - {OBJECT} <= p.supports:
-                    continue  # the object on the table or a scene object (or dropped there) is not the robot's doing
-                if -dist > self.penetration:
-                    self.penetration, self.deepest = -dist, f"{a} and {b} at {p.data.time:.2f} s"
-                if OBJECT in pair and not (pair - {OBJECT}) <= p.contact_links | p.supports:
-                    self.unexpected.add(" and ".join(sorted(pair)))
-                elif pair & p.supports and OBJECT not in pair and dist < -0.001:
-                    self.unexpected.add(" and ".join(sorted(pair)))
+            mj.mj_step(model, data)
+            if not data.ncon:
+                continue
+            geoms = index[data.contact.geom[: data.ncon]]
+            a, b, dist = geoms[:, 0], geoms[:, 1], data.contact.dist[: data.ncon]
+            kind = kinds[a, b]
+            watched = np.flatnonzero(kind != _IGNORED)
+            if not len(watched):
+                continue
+            deepest = watched[np.argmin(dist[watched])]
+            if -dist[deepest] > self.penetration:
+                names = p.owner_names
+                self.penetration = float(-dist[deepest])
+                self.deepest = f"{names[a[deepest]]} and {names[b[deepest]]} at {data.time:.2f} s"
+            flagged = (kind[watched] == _UNPLANNED) | ((kind[watched] == _PRESSED) & (dist[watched] < -0.001))
+            for i in watched[flagged]:
+                self.unexpected.add(" and ".join(sorted({p.owner_names[a[i]], p.owner_names[b[i]]})))
 
 
 LIFT_OFFSET = np.array([0.0, 0.0, 0.10])  # a brought object is held this far above the destination
@@ -489,6 +500,41 @@ def _hand_change(positions: np.ndarray, hand: np.ndarray) -> int | None:
 
 def _joint(spec, name: str, prefix: str) -> str:
     return name if spec.joint(name) is not None else prefix + name
+
+
+def _interpolated(t: float, times: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """The configuration at ``t`` s, linear between the trajectory's samples (np.interp's
+    arithmetic for every joint at once; held at the ends)."""
+    if t <= times[0]:
+        return positions[0].copy()
+    if t >= times[-1]:
+        return positions[-1].copy()
+    j = int(np.searchsorted(times, t, side="right")) - 1
+    if times[j] == t:
+        return positions[j].copy()
+    slope = (positions[j + 1] - positions[j]) / (times[j + 1] - times[j])
+    return slope * (t - times[j]) + positions[j]
+
+
+_WATCHED, _IGNORED, _UNPLANNED, _PRESSED = 0, 1, 2, 3
+
+
+def _contact_kinds(owners: list[str], supports: frozenset[str], contact_links: set[str]) -> np.ndarray:
+    """(n, n) kind of a contact between owners i and j: ignored (the object on a support, which
+    is not the robot's doing), unplanned (the object touching anything but the hand's contact
+    links and the supports), pressed (the robot against a support: unplanned beyond 1 mm),
+    else only watched for its depth."""
+    kinds = np.full((len(owners), len(owners)), _WATCHED, dtype=np.int8)
+    for i, a in enumerate(owners):
+        for j, b in enumerate(owners):
+            pair = {a, b}
+            if OBJECT in pair and pair - {OBJECT} <= supports:
+                kinds[i, j] = _IGNORED
+            elif OBJECT in pair and not (pair - {OBJECT}) <= contact_links | supports:
+                kinds[i, j] = _UNPLANNED
+            elif pair & supports and OBJECT not in pair:
+                kinds[i, j] = _PRESSED
+    return kinds
 
 
 def _owners(model, prefix: str, mujoco, supports: frozenset[str]) -> np.ndarray:

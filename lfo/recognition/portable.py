@@ -83,34 +83,24 @@ def _graph(recognizer):
     return Graph()
 
 
-def _encoded(fields: dict) -> dict:
-    """The checkpoint's fields as JSON can hold them: the calibration's matrices as base64 float32."""
-    calibration = fields.get("calibration")
-    if calibration is not None:
-        fields["calibration"] = {
-            **calibration,
-            **{k: _pack(np.asarray(calibration[k], dtype=np.float32)) for k in MATRICES},
-        }
-    return fields
+def _encoded(value):
+    """The checkpoint's fields as JSON can hold them: every matrix (a torch tensor or an array,
+    the calibration's and the laterality head's) as base64 float32."""
+    if isinstance(value, dict):
+        return {k: _encoded(v) for k, v in value.items()}
+    if isinstance(value, np.ndarray) or hasattr(value, "numpy"):
+        values = np.asarray(value.numpy() if hasattr(value, "numpy") else value, dtype=np.float32)
+        return {"shape": list(values.shape), "float32_base64": base64.b64encode(values.tobytes()).decode("ascii")}
+    return value
 
 
-def _decoded(fields: dict) -> dict:
-    calibration = fields.get("calibration")
-    if calibration is not None:
-        fields["calibration"] = {**calibration, **{k: _unpack(calibration[k]) for k in MATRICES}}
-    return fields
-
-
-MATRICES = ("means", "precision")
-
-
-def _pack(values: np.ndarray) -> dict:
-    return {"shape": list(values.shape), "float32_base64": base64.b64encode(values.tobytes()).decode("ascii")}
-
-
-def _unpack(packed: dict) -> np.ndarray:
-    raw = base64.b64decode(packed["float32_base64"])
-    return np.frombuffer(raw, dtype=np.float32).reshape(packed["shape"]).astype(np.float64)
+def _decoded(value):
+    if isinstance(value, dict):
+        if "float32_base64" in value:
+            raw = base64.b64decode(value["float32_base64"])
+            return np.frombuffer(raw, dtype=np.float32).reshape(value["shape"]).astype(np.float64)
+        return {k: _decoded(v) for k, v in value.items()}
+    return value
 
 
 class OnnxNetwork:

@@ -11,6 +11,8 @@ FLAG_NO_OBJECT = "no_object_name"
 FLAG_NO_MATCH = "no_affordance_match"
 FLAG_LACKS = "model_lacks_types"
 FLAG_UNRELIABLE = "image_unreliable"
+FLAG_LEFT = "left_hand"  # the image shows a left hand: mirrored for recognition
+FLAG_HAND_UNSURE = "laterality_unsure"  # the head cannot tell which hand: recognised as the right hand it was trained on
 SUPPORT_MASS_MIN = 1e-3  # p(g|i) mass on the object's support below which the image says nothing about it
 
 
@@ -30,6 +32,7 @@ class Recognition:
     flags: list[str] = field(default_factory=list)
     model: str = ""
     evidence: dict | None = None  # {score, threshold, reliable}: the out-of-distribution check of the image
+    laterality: dict | None = None  # {hand, p_left, mirrored}: which hand the image shows
 
     def to_dict(self) -> dict:
         return {
@@ -45,6 +48,7 @@ class Recognition:
             "method": self.method,
             "flags": self.flags,
             "image_evidence": self.evidence,
+            "laterality": self.laterality,
         }
 
 
@@ -108,10 +112,49 @@ def fuse_image(recognizer, image: np.ndarray, db, object_name: str | None, kind:
 
 
 def fuse_images(recognizer, images: np.ndarray, db, object_name, kind: str, names) -> list[Recognition]:
-    """:func:`fuse_image` for (N, H, W, 3) images in one forward pass."""
-    evidence = recognizer.assess(images)
+    """:func:`fuse_image` for (N, H, W, 3) images in one forward pass (and one more for left hands)."""
+    evidence, hands = assess_hands(recognizer, images)
     checks = [None] * len(names) if evidence.scores is None else [(s, evidence.threshold) for s in evidence.scores]
-    return [fuse_one(recognizer, p, db, object_name, kind, str(n), c) for p, n, c in zip(evidence.p, names, checks, strict=True)]
+    out = []
+    for p, n, c, hand in zip(evidence.p, names, checks, hands, strict=True):
+        out.append(with_hand(fuse_one(recognizer, p, db, object_name, kind, str(n), c), hand))
+    return out
+
+
+def assess_hands(recognizer, images: np.ndarray):
+    """(the evidence of the images as recognised, the hand each shows): a left hand (see
+    :mod:`lfo.recognition.laterality`) is mirrored and assessed again, so the CNN, which knows
+    right hands, sees a right one; its hand entry keeps ``p_left`` of the image as given."""
+    from dataclasses import replace
+
+    from lfo.recognition.laterality import hand_of
+
+    evidence = recognizer.assess(images)
+    if evidence.p_left is None:
+        return evidence, [None] * len(images)
+    hands = [
+        {"hand": hand_of(float(p), bool(ok)), "p_left": round(float(p), 6), "mirrored": False}
+        for p, ok in zip(evidence.p_left, evidence.reliable, strict=True)
+    ]
+    left = [i for i, h in enumerate(hands) if h["hand"] == "left"]
+    if left:
+        again = recognizer.assess(np.ascontiguousarray(np.asarray(images)[left][:, :, ::-1]))
+        p, scores = evidence.p.copy(), evidence.scores.copy()
+        p[left], scores[left] = again.p, again.scores
+        evidence = replace(evidence, p=p, scores=scores)
+        for i in left:
+            hands[i]["mirrored"] = True
+    return evidence, hands
+
+
+def with_hand(result: Recognition, hand: dict | None) -> Recognition:
+    """``result`` with the hand its image shows, flagged where it is not plainly a right hand."""
+    result.laterality = hand
+    if hand is not None and hand["hand"] == "left":
+        result.flags.append(FLAG_LEFT)
+    elif hand is not None and hand["hand"] == "unsure":
+        result.flags.append(FLAG_HAND_UNSURE)
+    return result
 
 
 def recognize_file(recognizer, path: str | Path, db, object_name: str | None = None, kind: str = "varied"):

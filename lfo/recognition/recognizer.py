@@ -46,6 +46,7 @@ class Evidence:
     p: np.ndarray  # (N, C) p(g|i), calibrated when the model has a calibration
     scores: np.ndarray | None  # (N,) out-of-distribution scores (None: the model has no calibration)
     threshold: float | None
+    p_left: np.ndarray | None = None  # (N,) p(the image shows a left hand); None without a laterality head
 
     @property
     def reliable(self) -> np.ndarray:
@@ -85,7 +86,8 @@ class Recognizer:
         c = self.calibration
         if c is None:
             return Evidence(softmax(logits), None, None)
-        return Evidence(softmax(logits, c.temperature), c.scores(features), c.threshold)
+        p_left = None if c.laterality is None else c.laterality.p_left(features)
+        return Evidence(softmax(logits, c.temperature), c.scores(features), c.threshold, p_left)
 
     def features_and_logits(self, images: np.ndarray, batch: int = 64) -> tuple[np.ndarray, np.ndarray]:
         """(N, D) pooled backbone features and (N, C) logits of (N, H, W, 3) uint8 images."""

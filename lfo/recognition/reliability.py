@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from lfo.recognition.laterality import LateralityHead
+
 SHRINK = 0.1  # weight of the mean variance in the shared covariance
 QUANTILE = 0.99  # of the held-out look's scores: the threshold (1 % of those images flagged)
 
@@ -32,6 +34,7 @@ class Calibration:
     precision: np.ndarray  # (D, D) inverse of the shrunk shared covariance
     threshold: float  # scores above it: the image evidence is unreliable
     info: dict = field(default_factory=dict)  # what it was fitted on, and the rates measured there
+    laterality: LateralityHead | None = None  # which hand the image shows (lfo.recognition.laterality)
 
     def scores(self, features: np.ndarray) -> np.ndarray:
         """(N,) out-of-distribution scores of (N, D) pooled features: larger is stranger."""
@@ -43,13 +46,16 @@ class Calibration:
     def to_payload(self) -> dict:
         import torch
 
-        return {
+        payload = {
             "temperature": float(self.temperature),
             "means": torch.from_numpy(self.means.astype(np.float32)),
             "precision": torch.from_numpy(self.precision.astype(np.float32)),
             "threshold": float(self.threshold),
             "info": dict(self.info),
         }
+        if self.laterality is not None:
+            payload["laterality"] = self.laterality.to_payload()
+        return payload
 
     @classmethod
     def from_payload(cls, data: dict) -> Calibration:
@@ -59,6 +65,7 @@ class Calibration:
             precision=_array(data["precision"]),
             threshold=float(data["threshold"]),
             info=dict(data.get("info", {})),
+            laterality=LateralityHead.from_payload(data["laterality"]) if "laterality" in data else None,
         )
 
 
@@ -137,6 +144,7 @@ def calibrate(recognizer, fit_path, heldout_path, taxonomy, progress: bool = Tru
     from pathlib import Path
 
     from lfo.datasets import scan_dataset
+    from lfo.recognition.laterality import fit_laterality
     from lfo.recognition.train import load_set
     from lfo_base.errors import InputError
 
@@ -158,4 +166,15 @@ def calibrate(recognizer, fit_path, heldout_path, taxonomy, progress: bool = Tru
         fit_features, fit.labels, heldout_features, heldout_logits, heldout.labels, len(recognizer.classes)
     )
     calibration.info.update({"fit_set": str(fit_path), "heldout_set": str(heldout_path)})
+    calibration.laterality = fit_laterality(
+        fit_features,
+        recognizer.features_and_logits(_mirrored(fit.images))[0],
+        heldout_features,
+        recognizer.features_and_logits(_mirrored(heldout.images))[0],
+    )
     return calibration
+
+
+def _mirrored(images: np.ndarray) -> np.ndarray:
+    """(N, H, W, 3) images reflected left to right: right hands made left hands."""
+    return np.ascontiguousarray(images[:, :, ::-1])

@@ -279,6 +279,15 @@ class ImageEvidence(FileModel):
     reliable: StrictBool
 
 
+class HandSeen(FileModel):
+    """Which hand the image shows (lfo.recognition.laterality): left, right, unsure (between the
+    head's thresholds) or unknown (unreliable image); a left hand was mirrored for recognition."""
+
+    hand: Literal["left", "right", "unsure", "unknown"]
+    p_left: Probability
+    mirrored: StrictBool
+
+
 class Recognition(FileModel):
     model: StrictStr | None = None
     # varied-only / uniform-only: the image evidence was unreliable, the affordance alone answered
@@ -291,6 +300,7 @@ class Recognition(FileModel):
     grasp_type: Name
     flags: list[StrictStr] = []
     image_evidence: ImageEvidence | None = None  # None: no image, or a model without a calibration
+    laterality: HandSeen | None = None  # None: no image, or a model without a laterality head
 
 
 class RobotRecord(FileModel):

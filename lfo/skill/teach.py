@@ -82,7 +82,7 @@ class Teacher:
         from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
         from lfo.recognition.images import load_image
-        from lfo.recognition.recognize import fuse_one
+        from lfo.recognition.recognize import assess_hands, fuse_one, with_hand
         from lfo.skill.clauses import clause_goals
         from robots.model import load_robot
 
@@ -93,10 +93,10 @@ class Teacher:
         object_name = scene.object or parsed.object
         flags = []
         t = time.perf_counter()
-        check = None  # the image's out-of-distribution (score, threshold)
+        check, hand = None, None  # the image's out-of-distribution (score, threshold); the hand it shows
         if image is not None:
-            evidence = self.recognizer.assess(load_image(image, self.recognizer.input_size, hand_box))
-            p_model = evidence.p[0]
+            evidence, hands = assess_hands(self.recognizer, load_image(image, self.recognizer.input_size, hand_box)[None])
+            p_model, hand = evidence.p[0], hands[0]
             if evidence.scores is not None:
                 check = (float(evidence.scores[0]), evidence.threshold)
         else:
@@ -104,8 +104,9 @@ class Teacher:
             flags.append("no image: p(g|i) uniform")
         clock.cnn = time.perf_counter() - t
         t = time.perf_counter()
-        result = fuse_one(self.recognizer, p_model, self.db, object_name, kind, str(image), check)
+        result = with_hand(fuse_one(self.recognizer, p_model, self.db, object_name, kind, str(image), check), hand)
         clock.fusion = time.perf_counter() - t
+        flags += _laterality_flags(hand, parsed.laterality)
         recognition = result.to_dict()
         recognition.pop("image")
         recognition.pop("object")
@@ -185,6 +186,21 @@ def _clauses_in(goals, planned) -> int:
             break
         count, i = count + 1, i + need
     return count
+
+
+def _laterality_flags(hand: dict | None, asked: str | None) -> list[str]:
+    """What the plan says about the demonstrating hand: a left hand (mirrored, then planned with
+    the robot's hand, which performs the same grasp type) and an image at odds with the words."""
+    flags = []
+    seen = hand["hand"] if hand is not None else None
+    if seen == "left":
+        flags.append(
+            f"the image shows a left hand (p {hand['p_left']:.2f}): mirrored for recognition; "
+            "planned as a left-hand demonstration with the robot's hand, which performs the same grasp type"
+        )
+    if asked is not None and seen in ("left", "right") and seen != asked:
+        flags.append(f"laterality_disagrees: the instruction says the {asked} hand, the image shows the {seen} hand")
+    return flags
 
 
 def _object_for(match, object_name: str | None, scene, flags: list[str]) -> ObjectSpec:

@@ -239,6 +239,7 @@ def _checked_targets(targets) -> tuple[np.ndarray, np.ndarray]:
             check_target(targets[bad])
         except InputError as err:
             raise InputError(f"target {bad}: {str(err).removeprefix('target: ')}") from None
+        raise InputError(f"target {bad}: not a proper pose (a rotation off orthonormal by more than 1e-9?)")
     return R, p
 
 

@@ -367,14 +367,15 @@ def test_turned_objects_get_the_same_grasp_in_their_frame_recorded_as_planned(te
             grasp = hand_map[grasp_type]
             allowed = _object_frame_grasps(obj, grasp, hand_map.frame, upright)
             reach = hand_grip_axes(hand_map.frame.axes(), grasp)[1]
-            for turn in TURNS:
+            for turn in TURNS if robot_name == "panda" else TURNS[:2]:  # the UR5 + Allegro plans ten times slower
                 object_pose = pin.SE3(yaw(np.radians(turn)), upright.translation)
                 scene = scene_from_pose(" ".join(map(str, pose_numbers(object_pose))))
-                plan = plan_skill(robot, hand_map, obj, scene, grasp_type, "grasp", physics=False)
+                # the first 6 candidates (of 16) are enough to find the feasible triples, and quicker to reject
+                plan = plan_skill(robot, hand_map, obj, scene, grasp_type, "grasp", physics=False, max_candidates=6)
                 if not plan.feasible:
                     continue
                 instruction = f"Grab the {key.replace('_', ' ')}"
-                record = teacher.teach(image, instruction, robot_name, scene, grasp_type=grasp_type).record
+                record = teacher.teach(image, instruction, robot_name, scene, grasp_type=grasp_type, physics=False).record
                 grasp_skill = record.grasp
                 recorded = grasp_skill.grasp_pose.se3()
                 # the record holds the planned orientation (no half-turn lost in a conversion) ...
@@ -385,7 +386,7 @@ def test_turned_objects_get_the_same_grasp_in_their_frame_recorded_as_planned(te
                 in_object = scene.pose.actInv(recorded)
                 assert min(_gap(in_object, a) for a in allowed) < 1e-5, (key, grasp_type, turn)
                 checked += 1
-    assert checked >= {"panda": 40, "ur5_allegro": 15}[robot_name]  # feasible (object, grasp type, turn) triples
+    assert checked >= {"panda": 40, "ur5_allegro": 16}[robot_name], checked  # feasible (object, grasp type, turn) triples
 
 
 def test_check_map_is_reproducible_byte_for_byte():

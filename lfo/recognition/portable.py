@@ -111,6 +111,9 @@ class OnnxNetwork:
 
         options = ort.SessionOptions()
         options.log_severity_level = 3  # warnings about unused initializers are not the user's business
+        # no busy-waiting threads after a run: they slowed the NumPy work between runs (the
+        # out-of-distribution score, the planner) 3 to 10 times
+        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
         if threads:
             options.intra_op_num_threads = threads
         try:

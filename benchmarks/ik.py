@@ -88,19 +88,19 @@ def measure_batch(robot, frame, frame_id, goals, seed):
     start = time.perf_counter()
     result = solve_batch(robot, goals, frame=frame, rng=seed)
     per_target = (time.perf_counter() - start) / len(goals) * 1e3
+    return {**success(robot, frame_id, result.q, goals), "mean_ms": per_target, "median_ms": float("nan"), "p95_ms": float("nan")}
+
+
+def success(robot, frame_id, qs, goals) -> dict:
+    """The protocol's success rates of configurations ``qs`` for ``goals``: pose error <= 1e-5,
+    and within 1 mm and 1 degree, both inside the joint limits."""
     strict, loose = [], []
-    for q, target in zip(result.q, goals, strict=True):
+    for q, target in zip(qs, goals, strict=True):
         err = pose_error(robot, frame_id, q, target)
         inside = robot.in_limits(q)
         strict.append(inside and np.linalg.norm(err) <= 1e-5)
         loose.append(inside and np.linalg.norm(err[:3]) <= 1e-3 and np.linalg.norm(err[3:]) <= np.radians(1.0))
-    return {
-        "success": float(np.mean(strict)),
-        "success_1mm_1deg": float(np.mean(loose)),
-        "mean_ms": per_target,
-        "median_ms": float("nan"),
-        "p95_ms": float("nan"),
-    }
+    return {"success": float(np.mean(strict)), "success_1mm_1deg": float(np.mean(loose))}
 
 
 def pink_solver():
@@ -191,19 +191,14 @@ def mink_solver():
 
 def measure(robot, frame, frame_id, goals, solver, budget, seed):
     rng = np.random.default_rng(seed)
-    times, strict, loose = [], [], []
+    times, qs = [], []
     for target in goals:
         start = time.perf_counter()
-        q = solver(robot, frame, target, budget, rng)
+        qs.append(solver(robot, frame, target, budget, rng))
         times.append(time.perf_counter() - start)
-        err = pose_error(robot, frame_id, q, target)
-        inside = robot.in_limits(q)
-        strict.append(inside and np.linalg.norm(err) <= 1e-5)
-        loose.append(inside and np.linalg.norm(err[:3]) <= 1e-3 and np.linalg.norm(err[3:]) <= np.radians(1.0))
     t = np.asarray(times) * 1e3
     return {
-        "success": float(np.mean(strict)),
-        "success_1mm_1deg": float(np.mean(loose)),
+        **success(robot, frame_id, qs, goals),
         "mean_ms": float(t.mean()),
         "median_ms": float(np.median(t)),
         "p95_ms": float(np.percentile(t, 95)),

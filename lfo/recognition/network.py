@@ -44,6 +44,16 @@ def build_network(backbone: str, n_classes: int, *, weights: str | Path | None =
     return net
 
 
+def pooled_and_logits(net, x):
+    """(pooled backbone features (N, D), logits (N, C)) of a normalised (N, 3, H, W) batch:
+    torchvision's ResNet.forward, split at the pool (what the reliability checks read)."""
+    import torch
+
+    x = net.maxpool(net.relu(net.bn1(net.conv1(x))))
+    pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
+    return pooled, net.fc(pooled)
+
+
 def torch_before_gl() -> None:
     """Import torch now, in a process that will both render and run the CNN.
 

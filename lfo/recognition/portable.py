@@ -66,6 +66,8 @@ def _graph(recognizer):
     """The torch module that is exported: uint8 NHWC images in, (features, logits) out."""
     import torch
 
+    from lfo.recognition.network import pooled_and_logits
+
     class Graph(torch.nn.Module):
         def __init__(self):
             super().__init__()
@@ -74,11 +76,8 @@ def _graph(recognizer):
             self.register_buffer("pixel_std", torch.tensor(recognizer.std).view(1, 3, 1, 1))
 
         def forward(self, images):
-            net = self.net
             x = (images.permute(0, 3, 1, 2).float() / 255.0 - self.pixel_mean) / self.pixel_std
-            x = net.maxpool(net.relu(net.bn1(net.conv1(x))))  # torchvision's ResNet.forward, split at the pool
-            pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
-            return pooled, net.fc(pooled)
+            return pooled_and_logits(self.net, x)
 
     return Graph()
 
@@ -106,7 +105,7 @@ def _decoded(value):
 class OnnxNetwork:
     """An onnxruntime session of an exported recognizer: ``run`` gives (features, logits)."""
 
-    def __init__(self, data: bytes, name: str, threads: int | None = None):
+    def __init__(self, data: bytes, name: str):
         import onnxruntime as ort
 
         options = ort.SessionOptions()
@@ -114,8 +113,6 @@ class OnnxNetwork:
         # no busy-waiting threads after a run: they slowed the NumPy work between runs (the
         # out-of-distribution score, the planner) 3 to 10 times
         options.add_session_config_entry("session.intra_op.allow_spinning", "0")
-        if threads:
-            options.intra_op_num_threads = threads
         try:
             self.session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
         except Exception as err:  # onnxruntime raises its own kinds for a foreign or truncated file

@@ -36,7 +36,7 @@ FORMAT = "lfo-recognizer"
 VERSION = 1
 DEFAULT_MODEL = "default.pt"
 DEFAULT_ONNX = "default.onnx"
-RUNTIMES = ("auto", "torch", "onnx")
+RUNTIMES = ("auto", "torch")
 
 
 @dataclass(frozen=True)
@@ -101,16 +101,16 @@ class Recognizer:
             return tuple(np.concatenate([r[i] for r in runs]).astype(np.float64) for i in (0, 1))
         import torch
 
+        from lfo.recognition.network import pooled_and_logits
+
         net = self.network.eval()
         device = next(net.parameters()).device  # a GPU while training there
         features, logits = [], []
         with torch.inference_mode():
             for start in range(0, len(images), batch):
-                x = self.normalise(torch.from_numpy(images[start : start + batch])).to(device)
-                x = net.maxpool(net.relu(net.bn1(net.conv1(x))))  # torchvision's ResNet.forward, split at the pool
-                pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
+                pooled, out = pooled_and_logits(net, self.normalise(torch.from_numpy(images[start : start + batch])).to(device))
                 features.append(pooled.cpu().numpy())
-                logits.append(net.fc(pooled).cpu().numpy())
+                logits.append(out.cpu().numpy())
         return np.concatenate(features).astype(np.float64), np.concatenate(logits).astype(np.float64)
 
     def normalise(self, images_uint8):

@@ -252,9 +252,9 @@ def _teach_item(job) -> tuple[dict, str | None]:
     a worker on another machine needs no access to the output folder."""
     import time
 
+    from lfo.skill.record import record_text
     from lfo.skill.scene import default_scene, scene_from_pose
     from lfo_base.errors import LfoError
-    from lfo_base.yamlio import dump_yaml
 
     item, kind, timings, physics = job
     target = item["name"] + ".yaml"
@@ -264,7 +264,7 @@ def _teach_item(job) -> tuple[dict, str | None]:
             item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings, physics=physics
         )
         start = time.perf_counter()
-        text = dump_yaml(result.record.to_data())
+        text = record_text(result.record, target)
         row = _done(item, result.record, target)
         if timings:
             row["seconds"] = {**result.timings.as_dict(), "writing": round(time.perf_counter() - start, 6)}

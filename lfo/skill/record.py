@@ -451,12 +451,15 @@ def validate(data: Any, source: str) -> SkillRecord:
     return parse_model(SkillRecord, data, source)
 
 
+def record_text(record: SkillRecord, name: str | Path) -> str:
+    """The record as the file ``name`` holds it: JSON for ``.json``, else YAML."""
+    data = record.to_data()
+    return json.dumps(data, indent=2) + "\n" if Path(name).suffix.lower() == ".json" else dump_yaml(data)
+
+
 def save_record(record: SkillRecord, path: str | Path) -> Path:
     """Write atomically: JSON for ``.json``, else YAML."""
-    path = Path(path)
-    data = record.to_data()
-    text = json.dumps(data, indent=2) + "\n" if path.suffix.lower() == ".json" else dump_yaml(data)
-    return write_atomic(path, text)
+    return write_atomic(path, record_text(record, path))
 
 
 def load_record(path: str | Path) -> SkillRecord:

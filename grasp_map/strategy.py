@@ -33,6 +33,8 @@ from lfo_base.poses import rotation_about, yaw
 STANDOFF = 0.15  # m, as the LfO tools use
 TILTS = (0.0, 25.0, 50.0)  # deg: side grips are also tried with the approach tilted down by these
 CLEARANCE = 0.005  # m: the open hand must be this much wider than the object to slide over it
+SPAN_TOLERANCE = 0.002  # m: a catalog span further than this from the stand-in's is replaced by the stand-in's
+PAD_DEPTH = 0.02  # m: how far inside a deep box's near face a pinch holds it
 ROUND_SHAPES = ("cylinder", "sphere", "ellipsoid", "bowl", "disk")
 
 
@@ -112,6 +114,44 @@ def _turns(obj: ObjectSpec, grip: str):
     return range(0, 360, 45) if obj.shape in ROUND_SHAPES else (0, 180)
 
 
+def _held_across(obj: ObjectSpec, grip: Grip, frame: HandFrameSpec) -> list[Grip]:
+    """A grip wider than the hand opens, held another way through the same centre: the hand
+    turned a quarter about the approach, and on a box also from an adjacent side (the opposite
+    sides come from the half turns of :func:`_turns`). Each way's span (and a new approach's
+    depth) is measured on the stand-in. The ways that fit, narrowest first."""
+    if grip.span <= frame.max_aperture - CLEARANCE:
+        return []
+    approach, axis = np.asarray(grip.approach), np.asarray(grip.axis)
+    approaches = [approach]
+    if obj.shape in ("box", "thin_box") and abs(approach[2]) < 0.3:
+        approaches.append(yaw(math.pi / 2) @ approach)
+    ways = []
+    for a in approaches:
+        for u in (axis, np.cross(axis, approach)):
+            u = u - u.dot(a) * a
+            if np.linalg.norm(u) < 1e-6:
+                continue
+            u = u / np.linalg.norm(u)
+            span = obj.extent(grip.center, np.cross(u, a))
+            if not 0.0 < span <= frame.max_aperture - CLEARANCE:
+                continue
+            update = {"axis": tuple(u), "approach": tuple(a), "span": span}
+            if a is not approach:
+                update["depth"] = obj.extent(grip.center, a)
+            ways.append((span, grip.model_copy(update=update)))
+    return [g for _, g in sorted(ways, key=lambda w: w[0])]
+
+
+def _near_face(obj: ObjectSpec, grip: Grip, grasp: GraspPosture) -> list[Grip]:
+    """A pinch of a box deeper than twice :data:`PAD_DEPTH` along the approach may also hold it
+    that far inside the near face, where the box is as wide as at its centre and the hand stays
+    out of it (a heavy box held off its centre may turn in the hand, so the centre comes first)."""
+    if grasp.contact != "pads" or obj.shape not in ("box", "thin_box") or grip.depth <= 2 * PAD_DEPTH:
+        return []
+    shift = np.asarray(grip.approach) * (grip.depth / 2 - PAD_DEPTH)
+    return [grip.model_copy(update={"center": tuple(np.asarray(grip.center) - shift)})]
+
+
 def hand_pose_for(grip: Grip, obj_pose: pin.SE3, frame: HandFrameSpec, grasp: GraspPosture) -> tuple[pin.SE3, np.ndarray]:
     """(pose of the hand link, approach direction) that holds ``grip`` of the object at ``obj_pose``."""
     axes = frame.axes()
@@ -138,12 +178,27 @@ def grasp_candidates(
     prefs = [k for k in grip_preferences().get(grasp.grasp_type, ()) if k in obj.grips]
     out = []
     for order, kind in enumerate(prefs):
-        base_grip = obj.grips[kind]
-        for yaw_deg in _turns(obj, kind):
-            for flipped in (False, True):
-                for tilt in TILTS if abs(base_grip.approach[2]) < 0.3 else (0.0,):
-                    grip = _placed_grip(base_grip, yaw_deg, flipped, tilt)
-                    candidate = _candidate(grip, obj_pose, frame, grasp, toward, standoff, table_height, order)
-                    out.append(replace(candidate, yaw_deg=float(yaw_deg), flipped=flipped, tilt_deg=tilt))
+        for label, base_grip in _grip_ways(obj, obj.grips[kind], frame, grasp):
+            for yaw_deg in _turns(obj, kind):
+                for flipped in (False, True):
+                    for tilt in TILTS if abs(base_grip.approach[2]) < 0.3 else (0.0,):
+                        grip = _placed_grip(base_grip, yaw_deg, flipped, tilt)
+                        candidate = _candidate(grip, obj_pose, frame, grasp, toward, standoff, table_height, order)
+                        out.append(replace(candidate, grip=label, yaw_deg=float(yaw_deg), flipped=flipped, tilt_deg=tilt))
     out.sort(key=lambda c: (c.rejected is not None, -c.score))
     return [replace(c, rank=i) for i, c in enumerate(out)]
+
+
+def _grip_ways(obj: ObjectSpec, stated: Grip, frame: HandFrameSpec, grasp: GraspPosture) -> list[tuple[str, Grip]]:
+    """(label, grip) of every way to hold a catalog grip: as stated (with the span the stand-in
+    has across it, where its centre is inside the stand-in), across a side that fits
+    (:func:`_held_across`), and each of those near a deep box's face (:func:`_near_face`)."""
+    measured = obj.extent(stated.center, np.cross(stated.axis, stated.approach))
+    if measured > 0 and abs(measured - stated.span) > SPAN_TOLERANCE:
+        stated = stated.model_copy(update={"span": measured})
+    ways = []
+    for way in (stated, *_held_across(obj, stated, frame)):
+        across = stated.kind if way is stated else f"{stated.kind} across {way.span * 1e3:.0f} mm"
+        ways.append((across, way))
+        ways += [(f"{across} near face", near) for near in _near_face(obj, way, grasp)]
+    return ways

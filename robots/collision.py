@@ -120,6 +120,7 @@ class CollisionWorld:
             for name, o in self.obstacles.items()
             if o.movable
         }
+        self._placed: dict[str, bytes] = {}  # movable obstacle -> its pose's bytes, as last put
         for name, o in self.obstacles.items():
             if o.movable:
                 self.move(name, o.pose)
@@ -131,9 +132,13 @@ class CollisionWorld:
 
     def move(self, name: str, pose: pin.SE3) -> None:
         """Put the movable obstacle ``name`` at ``pose`` (robot base frame) for the next checks."""
+        key = pose.homogeneous.tobytes()
+        if self._placed.get(name) == key:  # the phase checks put the object back where it was most of the time
+            return
         i = self._mocap[name]
         self.data.mocap_pos[i] = pose.translation
         self.data.mocap_quat[i] = quaternion_wxyz(pose)
+        self._placed[name] = key
 
     def check(self, q: np.ndarray, *, ignore: Iterable[tuple[str, str]] = ()) -> Clearance:
         """The clearance at ``q``; ``ignore`` lists (link or obstacle, link or obstacle) pairs

@@ -74,3 +74,62 @@ def test_every_everyday_object_has_a_solid_stand_in_with_mass_and_grips():
         assert all(0.003 <= g.span <= 0.3 for g in obj.grips.values()), key
         tops = [p.placement()[1].translation[2] for p in obj.parts]
         assert min(tops) >= 0 and max(obj.size) < 0.35, key
+
+
+def test_extent_measures_the_solid_run_through_a_point():
+    cat = default_catalog()
+    can, mug = cat["chip_can"], cat["mug"]
+    assert can.extent((0, 0, 0.1), (1, 0, 0)) == pytest.approx(0.075, abs=0.001)  # the can's diameter
+    assert can.extent((0, 0, 0.1), (0, 0, 1)) == pytest.approx(0.25, abs=0.001)  # body and lid, end to end
+    assert can.extent((0.1, 0, 0.1), (1, 0, 0)) == 0.0  # a point outside
+    handle = mug.grips["handle"]
+    assert mug.extent(handle.center, (1, 0, 0)) == pytest.approx(0.012, abs=0.001)  # the handle, not the body beyond it
+    box = cat["gelatin_box"]  # 28 x 85 x 73 mm: a point inside, each axis
+    assert [round(box.extent((0, 0, 0.03), axis), 3) for axis in np.eye(3)] == [0.028, 0.085, 0.073]
+
+
+def test_a_mug_and_a_bowl_are_hollow_so_their_rim_can_be_held():
+    cat = default_catalog()
+    mug, bowl = cat["mug"], cat["metal_bowl"]
+    assert mug.extent((0, 0, 0.05), (1, 0, 0)) == 0.0  # inside the cup: air
+    assert mug.extent((-0.0375, 0, 0.05), (1, 0, 0)) == pytest.approx(0.005, abs=0.001)  # the 5 mm wall
+    assert mug.extent((0, 0, 0.002), (1, 0, 0)) == pytest.approx(0.08, abs=0.001)  # its bottom
+    rim = bowl.grips["rim"]
+    assert bowl.extent(rim.center, np.cross(rim.axis, rim.approach)) == pytest.approx(rim.span, abs=0.001)
+    wall = next(p for p in bowl.parts if p.kind == "shell")
+    boxes = wall.solids()
+    assert len(boxes) == 16 and all(kind == "box" for kind, _, _ in boxes)
+    # the wall's outside follows the cone from the foot's 50 mm radius to the rim's 79.5 mm
+    for z, radius in ((0.0135, 0.050), (0.0325, 0.06475), (0.0515, 0.0795)):
+        outside = [wall.contains(np.array([[r * np.cos(a), r * np.sin(a), z]]))[0] for a in np.linspace(0, 2 * np.pi, 7) for r in (radius - 0.0015,)]
+        assert all(outside), z
+        assert not wall.contains(np.array([[radius + 0.002, 0, z]]))[0] and not wall.contains(np.array([[radius - 0.008, 0, z]]))[0]
+    assert [p for p in bowl.drawn_parts if p.kind == "shell"] == []  # the look stays the drawn parts'
+
+
+@pytest.mark.parametrize(
+    "part, field",
+    [
+        ("{role: wall, shell: [0.04, 0.04], fromto: [0, 0, 0, 0, 0, 0.1]}", "drawn"),
+        ("{role: wall, shell: [0.04, 0.002], wall: 0.003, fromto: [0, 0, 0, 0, 0, 0.1], drawn: false}", "wall"),
+        ("{role: wall, shell: [0.04, 0.04], drawn: false}", "fromto"),
+    ],
+)
+def test_bad_shells(tmp_path, part, field):
+    path = tmp_path / "objects.yaml"
+    path.write_text(f"format: lfo-objects\nversion: 1\nobjects:\n  cup: {{shape: cylinder, size: [0.08, 0.08, 0.1], parts: [{part}]}}\n")
+    with pytest.raises(ValidationError, match=re.escape(f"entry 'cup', field 'parts[0].{field}")):
+        load_catalog(path)
+
+
+def test_every_stand_in_rests_on_the_table():
+    """The lowest point of the colliding parts is at z = 0 (up to 2 mm above it): none starts inside the table."""
+    import pinocchio as pin
+
+    from robots.collision import Primitive
+
+    upside_down = pin.SE3(np.diag([1.0, -1.0, -1.0]), np.zeros(3))
+    for key in default_catalog().keys():
+        solids = [s for p in default_catalog()[key].parts if p.collide for s in p.solids()]
+        lowest = min(-Primitive(kind, tuple(size), upside_down * pose).top() for kind, size, pose in solids)
+        assert -1e-4 <= lowest <= 0.002, (key, lowest)  # to 0.1 mm

@@ -57,7 +57,27 @@ def test_infeasible_candidates_say_why():
     upside_down = np.diag([1.0, -1.0, -1.0])
     under = _candidates("apple", "power_sphere", rotation=upside_down)
     assert any(c.rejected == "approach from below the object's support" for c in under)
-    big = _candidates("gelatin_box", "power_disk", hand="panda_gripper")
+    big = _candidates("mug", "large_diameter", hand="panda_gripper")
     assert all(c.rejected and "does not fit the hand's aperture" in c.rejected for c in big)
     ranks = [c.rank for c in _candidates("mug", "large_diameter")]
     assert ranks == list(range(len(ranks)))
+
+
+def test_spans_come_from_the_stand_in_and_a_grip_wider_than_the_jaws_is_held_across_a_side_that_fits():
+    # the catalog gives the gelatin box's top grip the human's 85 mm span; the jaws close across
+    # its 28 mm side, as measured on the stand-in
+    top = [c for c in _candidates("gelatin_box", "power_disk", hand="panda_gripper") if not c.rejected]
+    assert top and all(c.grip == "top" and c.span == pytest.approx(0.028, abs=0.001) for c in top)
+    # the sponge's 14 mm edge grip would close along its 114 mm length: turned a quarter, across 72 mm
+    edge = [c for c in _candidates("abrasive_sponge", "prismatic_4_finger", hand="panda_gripper") if not c.rejected]
+    assert edge and all(c.grip == "edge across 72 mm" and c.span == pytest.approx(0.072, abs=0.001) for c in edge)
+    # the potted meat can's side grip closes across its 82 mm height; from the adjacent side across
+    # 50 mm, its pads at the centre of the 97 mm deep can or 2 cm inside the face they come to
+    side = [c for c in _candidates("potted_meat_can", "medium_wrap", hand="panda_gripper") if not c.rejected]
+    assert side and {c.grip for c in side} == {"body across 50 mm", "body across 50 mm near face"}
+    for tcp in (c for c in side if c.tilt_deg == 0):
+        behind = (POSITION[1] - tcp.pose.translation[1]) * np.sign(tcp.approach[1])  # pads before the centre, m
+        assert abs(tcp.approach[1]) > 0.99
+        assert behind == pytest.approx(0.0485 - 0.02 if tcp.grip.endswith("near face") else 0.0, abs=1e-6)
+    # a grip that fits the hand is not held any other way
+    assert {c.grip for c in _candidates("chip_can", "large_diameter", hand="panda_gripper")} == {"body"}

@@ -1,7 +1,8 @@
 # Which grip of an object each grasp type uses, in order of preference (first grip the
 # object has wins). Grip kinds are defined per object in objects.yaml.
 # Palm-opposition wraps hold the body or a handle; pad-opposition pinches hold handles,
-# edges and rims; sphere and disk grasps come from the top.
+# edges and rims; sphere and disk grasps come from the top, or hold the rim of a cup or a
+# bowl too wide for the hand (the fingertips of a human's sphere grasp ring the rim).
 format: lfo-grip-preferences
 version: 1
 grasp_types:
@@ -14,7 +15,7 @@ grasp_types:
   prismatic_2_finger: [handle, edge, rim, body]
   power_disk: [top, body]
   power_sphere: [body, top]
-  precision_sphere: [top, body]
+  precision_sphere: [top, body, rim]
   tripod: [handle, edge, body]
   extension_type: [rim, edge, top]
-  sphere_4_finger: [top, body]
+  sphere_4_finger: [top, body, rim]

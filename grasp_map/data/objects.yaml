@@ -183,10 +183,13 @@ objects:
     features: [rim]
     parts:
       - {role: body, cylinder: 0.050, fromto: [0, 0, 0, 0, 0, 0.012]}
-      - {role: body, ellipsoid: [0.0795, 0.0795, 0.042], pos: [0, 0, 0.053]}
-      - {role: inside, cylinder: 0.074, fromto: [0, 0, 0.0525, 0, 0, 0.0535]}
+      - {role: body, ellipsoid: [0.0795, 0.0795, 0.042], pos: [0, 0, 0.053], collide: false}
+      - {role: inside, cylinder: 0.074, fromto: [0, 0, 0.0525, 0, 0, 0.0535], collide: false}
+      # the bowl collides as its foot and a 4 mm wall flaring from it to the rim: hollow, so a hand may hold the rim
+      - {role: wall, shell: [0.050, 0.0795], wall: 0.004, fromto: [0, 0, 0.012, 0, 0, 0.053], drawn: false}
     grips:
-      rim: {center: [0.078, 0, 0.050], axis: [0, 1, 0], approach: [-1, 0, 0], span: 0.008, depth: 0.04}
+      # from above, across the wall 5 mm below the rim (4 mm thick, 4.9 mm across where it leans out 36 degrees)
+      rim: {center: [0.0706, 0, 0.044], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.005, depth: 0.015}
   mug:
     ycb_id: 025_mug
     shape: cylinder
@@ -194,8 +197,11 @@ objects:
     mass_kg: 0.118
     features: [handle, rim]
     parts:
-      - {role: body, cylinder: 0.040, fromto: [0, 0, 0, 0, 0, 0.082]}
-      - {role: inside, cylinder: 0.035, fromto: [0, 0, 0.0815, 0, 0, 0.0825]}
+      - {role: body, cylinder: 0.040, fromto: [0, 0, 0, 0, 0, 0.082], collide: false}
+      - {role: inside, cylinder: 0.035, fromto: [0, 0, 0.0815, 0, 0, 0.0825], collide: false}
+      # the mug collides as a 5 mm bottom and a 5 mm wall: hollow, so a hand may hold the rim
+      - {role: wall, shell: [0.040, 0.040], wall: 0.005, fromto: [0, 0, 0.005, 0, 0, 0.082], drawn: false}
+      - {role: bottom, cylinder: 0.040, fromto: [0, 0, 0, 0, 0, 0.005], drawn: false}
       - {role: handle, capsule: 0.006, fromto: [0.058, 0, 0.018, 0.058, 0, 0.064]}
       - {role: handle, capsule: 0.006, fromto: [0.038, 0, 0.066, 0.058, 0, 0.064]}
       - {role: handle, capsule: 0.006, fromto: [0.038, 0, 0.016, 0.058, 0, 0.018]}
@@ -203,7 +209,7 @@ objects:
       body: {center: [0, 0, 0.041], axis: [0, 0, 1], approach: [0, 1, 0], span: 0.080}
       top: {center: [0, 0, 0.068], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.080, depth: 0.028}
       handle: {center: [0.058, 0, 0.041], axis: [0, 0, 1], approach: [0, 1, 0], span: 0.012}
-      rim: {center: [-0.038, 0, 0.080], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.006, depth: 0.03}
+      rim: {center: [-0.0375, 0, 0.077], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.005, depth: 0.03}
   abrasive_sponge:
     ycb_id: 026_sponge
     shape: box
@@ -282,6 +288,6 @@ objects:
     parts:
       - {role: handle, capsule: 0.012, fromto: [-0.175, 0, 0.030, -0.020, 0, 0.022]}
       - {role: head, box: [0.005, 0.010, 0.004], pos: [-0.012, 0, 0.018]}
-      - {role: head, box: [0.080, 0.0415, 0.0025], pos: [0.090, 0, 0.008], euler: [0, 8, 0]}
+      - {role: head, box: [0.080, 0.0415, 0.0025], pos: [0.090, 0, 0.0136], euler: [0, 8, 0]}
     grips:
-      handle: {center: [-0.100, 0, 0.026], axis: [1, 0, -0.05], approach: [0, 0, -1], span: 0.024}
+      handle: {center: [-0.050, 0, 0.0236], axis: [1, 0, -0.05], approach: [0, 0, -1], span: 0.024}

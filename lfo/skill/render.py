@@ -73,7 +73,7 @@ class RobotRenderer:
         )
         _add_scene_objects(world, others, mujoco)
         body = world.add_body(name="lfo_object", mocap=True)
-        for part in obj.parts:
+        for part in obj.drawn_parts:
             kind, kwargs = _geom(part, mujoco)
             body.add_geom(
                 type=kind, material="lfo_object", contype=0, conaffinity=0, rgba=[0.85, 0.2, 0.2, part.alpha], **kwargs
@@ -118,7 +118,7 @@ def _add_scene_objects(world, others, mujoco) -> None:
 
     for other in others:
         body = world.add_body(pos=other.pose.translation.tolist(), quat=quaternion_wxyz(other.pose).tolist())
-        for part in default_catalog()[other.key].parts:
+        for part in default_catalog()[other.key].drawn_parts:
             kind, kwargs = _geom(part, mujoco)
             body.add_geom(type=kind, contype=0, conaffinity=0, rgba=[0.75, 0.75, 0.7, part.alpha], **kwargs)
 

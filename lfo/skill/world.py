@@ -38,8 +38,7 @@ def scene_obstacles(scene) -> list[Obstacle]:
 
 def object_primitives(obj) -> tuple[Primitive, ...]:
     """The catalog stand-in's parts that collide, as primitives in the object frame."""
-    parts = [p for p in obj.parts if p.collide]
-    return tuple(Primitive(part.kind, tuple(size), pose) for part in parts for size, pose in [part.placement()])
+    return tuple(Primitive(kind, tuple(size), pose) for part in obj.parts if part.collide for kind, size, pose in part.solids())
 
 
 CLOSING_STEPS = 40  # samples of each finger's closing motion

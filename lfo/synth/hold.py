@@ -19,7 +19,6 @@ import pinocchio as pin
 from grasp_map.catalog import Grip, ObjectSpec
 from grasp_map.grip_pose import object_in_hand
 from grasp_map.hand_map import GraspPosture
-from lfo.synth.contact import object_distance
 from lfo.synth.scene import FINGER_JOINTS, SEGMENT_OF_JOINT, WRIST_JOINTS, HandScene
 
 SKIN = 0.0085  # m from a finger's bone axis to its skin
@@ -54,7 +53,8 @@ def _segment_clearance(points: np.ndarray, parts, pose: pin.SE3) -> np.ndarray:
     starts, ends = points[:-1], points[1:]
     samples = starts[:, None, :] + _ALONG[None, :, None] * (ends - starts)[:, None, :]
     local = (samples.reshape(-1, 3) - pose.translation) @ pose.rotation
-    return (object_distance(parts, local) - SKIN).reshape(3, len(_ALONG)).min(axis=1)
+    distance = np.min([part.distance(local) for part in parts], axis=0)  # to the union of the parts
+    return (distance - SKIN).reshape(3, len(_ALONG)).min(axis=1)
 
 
 def _close_finger(scene: HandScene, finger: str, start, closed, goal, parts, pose: pin.SE3):
@@ -117,7 +117,7 @@ def _close_hand(scene, grasp, obj, closed, opened, placed: pin.SE3):
             # grasps the thumb wraps the far side of the object, which a closing path from the
             # open hand cannot reach without passing through it: it keeps the map's posture too.
             continue
-        values, gap = _close_finger(scene, finger, start, goal, far, obj.parts, placed)
+        values, gap = _close_finger(scene, finger, start, goal, far, obj.drawn_parts, placed)
         posture.update(zip(joints, map(float, values), strict=True))
         gaps.append(gap)
     return posture, gaps

@@ -43,7 +43,7 @@ class GraspRenderer:
         frame = self.scene.pose(self.scene.clamp({**posture, **p.wrist}))
         placed = object_pose(self.scene, hold)
         if spec.object:
-            self.scene.show_object(obj.parts, placed, look.colours, look.textures)
+            self.scene.show_object(obj.drawn_parts, placed, look.colours, look.textures)
         else:
             self.scene.show_object(None)
         grip_centre = placed.act(np.asarray(grip.center, dtype=float))

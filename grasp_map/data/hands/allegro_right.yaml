@@ -20,9 +20,14 @@ rest: {joint_12.0: 0.6}
 # Efforts: every flexing joint at 0.7 N m, the joint torque Wonik publishes for the hand (the
 # URDF's effort 15 is no real limit); the physics check clamps its finger servos to these.
 variation: 0.0
+# Palm grasps hold the object 5 cm from the palm centre toward the fingers, across the finger
+# bases as a human power grasp does: against the palm centre the fingers curl shut beyond the
+# object and the thumb meets its side on the way in (check-map: 4 cm and more lift the can, the
+# cracker box and the bleach bottle in physics; 4.5-6 cm also the glass cleaner and the pitcher).
 grasps:
   large_diameter:
     contact: palm
+    object_offset: [0.05, 0, 0]
     fingers: [thumb, index, middle, ring]
     aperture: [0.06, 0.11]
     grasp: {joint_1.0: 0.9, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.9, joint_6.0: 0.9, joint_7.0: 0.7,
@@ -34,6 +39,7 @@ grasps:
     approximated: "three fingers wrap where a human uses four"
   small_diameter:
     contact: palm
+    object_offset: [0.05, 0, 0]
     fingers: [thumb, index, middle, ring]
     aperture: [0.015, 0.04]
     grasp: {joint_1.0: 1.4, joint_2.0: 1.5, joint_3.0: 1.2, joint_5.0: 1.4, joint_6.0: 1.5, joint_7.0: 1.2,
@@ -45,6 +51,7 @@ grasps:
     approximated: "three fingers wrap where a human uses four"
   medium_wrap:
     contact: palm
+    object_offset: [0.05, 0, 0]
     fingers: [thumb, index, middle, ring]
     aperture: [0.03, 0.07]
     grasp: {joint_1.0: 1.2, joint_2.0: 1.2, joint_3.0: 0.9, joint_5.0: 1.2, joint_6.0: 1.2, joint_7.0: 0.9,
@@ -56,6 +63,7 @@ grasps:
     approximated: "three fingers wrap where a human uses four"
   adducted_thumb:
     contact: palm
+    object_offset: [0.05, 0, 0]
     fingers: [index, middle, ring]
     aperture: [0.015, 0.04]
     grasp: {joint_1.0: 1.3, joint_2.0: 1.4, joint_3.0: 1.1, joint_5.0: 1.3, joint_6.0: 1.4, joint_7.0: 1.1,
@@ -94,6 +102,7 @@ grasps:
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
   power_disk:
     contact: palm
+    object_offset: [0.05, 0, 0]
     fingers: [thumb, index, middle, ring]
     aperture: [0.05, 0.12]
     grasp: {joint_0.0: 0.3, joint_1.0: 0.8, joint_2.0: 0.9, joint_3.0: 0.6, joint_5.0: 0.8, joint_6.0: 0.9, joint_7.0: 0.6,
@@ -103,6 +112,7 @@ grasps:
     approximated: "three spread fingers where a human spreads four"
   power_sphere:
     contact: palm
+    object_offset: [0.05, 0, 0]
     fingers: [thumb, index, middle, ring]
     aperture: [0.05, 0.10]
     grasp: {joint_0.0: 0.2, joint_1.0: 0.9, joint_2.0: 1.0, joint_3.0: 0.8, joint_5.0: 0.9, joint_6.0: 1.0, joint_7.0: 0.8,

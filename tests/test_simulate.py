@@ -53,6 +53,37 @@ def test_the_allegro_hand_lifts_a_pear_with_its_finger_pads_and_thumb(teacher):
     assert physics.grasp_quality.epsilon > 0, physics.grasp_quality
 
 
+def test_the_panda_holds_a_mug_by_its_rim_in_a_sphere_grasp(teacher):
+    """80 mm across, the mug is wider than the jaws open; its hollow stand-in's 5 mm wall is not."""
+    record = teacher.teach(None, "Pick up the mug", "panda", default_scene(), grasp_type="precision_sphere").record
+    assert record.feasible, record.rejected_candidates[0].reason
+    assert record.skills[0].grip.startswith("rim") and record.skills[0].span_m == pytest.approx(0.005, abs=1e-6)
+    pick = next(s for s in record.verification.physics.steps if s.skill is Skill.PICK)
+    assert pick.checks["lifted_m"] >= LIFT and pick.checks["moved_in_hand_m"] < 0.01
+
+
+def test_flat_things_on_the_table_lift_a_spatula_by_its_handle_and_a_sponge_across_its_width(teacher):
+    spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
+    assert spatula.feasible and spatula.skills[0].grip.startswith("handle"), spatula.skills[0].grip
+    pick = next(s for s in spatula.verification.physics.steps if s.skill is Skill.PICK)
+    assert pick.checks["lifted_m"] >= LIFT and pick.checks["moved_in_hand_m"] < 0.01
+    sponge = teacher.teach(None, "Pick up the sponge", "panda", default_scene(), grasp_type="prismatic_4_finger").record
+    # the catalog's edge grip is 14 mm thick but the jaws close along the 114 mm sponge: turned, 72 mm
+    assert sponge.feasible and sponge.skills[0].grip.startswith("edge across 72 mm"), sponge.skills[0].grip
+
+
+def test_the_allegro_hand_wraps_a_can_across_its_finger_bases_thumb_opposed_to_three_fingers(teacher):
+    record = teacher.teach(None, "Pick up the chip can", "ur5_allegro", default_scene(), grasp_type="large_diameter").record
+    assert record.feasible, [c.reason for c in record.rejected_candidates]
+    physics = record.verification.physics
+    pick = next(s for s in physics.steps if s.skill is Skill.PICK)
+    assert pick.checks["lifted_m"] >= LIFT and pick.checks["moved_in_hand_m"] < 0.01
+    links = set(physics.grasp_quality.links)
+    fingers = [{f"link_{n}.0", f"link_{n + 1}.0", f"link_{n + 2}.0", f"link_{n + 2}.0_tip"} for n in (1, 5, 9)]
+    assert links & {"link_14.0", "link_15.0", "link_15.0_tip"} and all(links & f for f in fingers), links
+    assert physics.grasp_quality.epsilon > 0
+
+
 def test_a_place_ends_at_the_destination(teacher):
     record = teacher.teach(None, "Put the apple on the plate", "panda", default_scene(), grasp_type="power_sphere").record
     assert record.feasible, record.rejected_candidates[0].reason

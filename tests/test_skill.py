@@ -2,6 +2,7 @@
 
 import csv
 import json
+import re
 
 import numpy as np
 import pinocchio as pin
@@ -281,13 +282,13 @@ def test_cli_teach_batch_where_every_row_fails_exits_2(tmp_path):
 
 
 def test_cli_check_map(tmp_path):
-    r = run_lfo("check-map", "--robot", "panda", "--objects", "apple,gelatin_box", "-o", str(tmp_path), "--json")
+    r = run_lfo("check-map", "--robot", "panda", "--objects", "apple,mug", "-o", str(tmp_path), "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     pairs = {(p["object"], p["grasp_type"]): p for p in d["pairs"]}
     assert pairs[("apple", "power_sphere")]["feasible"] and pairs[("apple", "power_sphere")]["aperture_margin_m"] > 0
-    assert not pairs[("gelatin_box", "power_disk")]["feasible"]
-    assert "aperture" in pairs[("gelatin_box", "power_disk")]["reason"]
+    assert not pairs[("mug", "large_diameter")]["feasible"]  # 80 mm across, whichever way the jaws turn
+    assert "aperture" in pairs[("mug", "large_diameter")]["reason"]
     assert (tmp_path / "check.json").exists() and Image.open(tmp_path / "check.png").size[0] > 0
 
 
@@ -393,3 +394,31 @@ def test_check_map_is_reproducible_byte_for_byte():
     runs = [run_lfo("check-map", "--robot", "panda", "--json", "--no-physics") for _ in range(2)]
     assert all(r.returncode == 0 for r in runs), runs[0].stderr
     assert runs[0].stdout == runs[1].stdout and json.loads(runs[0].stdout)["feasible"] >= 30
+
+
+def test_an_infeasible_pair_is_explained_by_the_candidate_that_got_furthest():
+    from lfo.skill.plan import furthest_reason
+
+    rejected = [
+        {"rank": 0, "candidate": "a", "reason": "pre-grasp collides: panda_hand and table overlap 50 mm", "links": [], "q": [0.0]},
+        {"rank": 1, "candidate": "b", "reason": "object span 0.09 m does not fit", "links": []},
+        {"rank": 2, "candidate": "c", "reason": "moving to 'grasp', sample 3 of 30: object and panda_hand overlap 1 mm", "links": [], "q": [0.0]},
+        {"rank": 3, "candidate": "d", "reason": "in physics, PICK: the object rose 62 mm, not 80", "links": [], "q": [0.0]},
+        {"rank": 4, "candidate": "e", "reason": "in physics, GRASP: the hand closed without touching the object", "links": [], "q": [0.0]},
+    ]
+    assert furthest_reason(rejected) == "in physics, PICK: the object rose 62 mm, not 80"  # the best-ranked of the furthest
+    assert furthest_reason(rejected[:3]).startswith("moving to 'grasp'")
+    assert furthest_reason(rejected[:2]).startswith("pre-grasp collides")  # it has a configuration: it got further
+    assert furthest_reason([]) == "no grasp candidate"
+
+
+def test_a_pinch_whose_open_hand_is_in_the_table_at_the_grasp_is_refused_without_its_motions():
+    """The Allegro's straight open fingers reach past a fork on the table by more than a pinch
+    backs off: said at once, from the grasp pose alone, with the links in the table."""
+    robot = load_robot("ur5_allegro")
+    hand_map = hand_map_for(robot)
+    plan = plan_skill(robot, hand_map, default_catalog()["fork"], default_scene(), "tripod", "pick", physics=False)
+    assert not plan.feasible and plan.rejected
+    for entry in plan.rejected:
+        depth = float(re.search(r"reaches ([\d.]+) mm into the table", entry["reason"]).group(1))
+        assert depth > 20.0 and "table" in entry["links"] and entry["q"] is not None

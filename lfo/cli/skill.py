@@ -451,7 +451,7 @@ def run_check_map(args) -> int:
     from grasp_map.catalog import default_catalog
     from grasp_map.hand_map import hand_map_for
     from lfo.affordance import resolve_db
-    from lfo.skill.plan import plan_skill
+    from lfo.skill.plan import furthest_reason, plan_skill
     from lfo.skill.scene import default_scene
     from lfo_base.errors import NotFoundError
     from robots.model import load_robot
@@ -477,9 +477,7 @@ def run_check_map(args) -> int:
                     "grasp_type": grasp,
                     "feasible": plan.feasible,
                     "grip": plan.candidate.label if plan.candidate else None,
-                    "reason": None
-                    if plan.feasible
-                    else (plan.rejected[0]["reason"] if plan.rejected else "no candidate"),
+                    "reason": None if plan.feasible else furthest_reason(plan.rejected),
                     "position_error_m": grasp_wp.ik.position_error if grasp_wp else None,
                     "rotation_error_rad": grasp_wp.ik.rotation_error if grasp_wp else None,
                     "aperture_margin_m": (hand_map.frame.max_aperture - span) if span is not None else None,

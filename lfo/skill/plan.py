@@ -19,13 +19,15 @@ import pinocchio as pin
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
 from lfo.skill.paths import Stop, colliding_links, follow, joints_between, path_clearance, poses_between
 from lfo.skill.record import Skill
-from lfo.skill.world import SkillWorld
+from lfo.skill.world import TABLE, SkillWorld
 from lfo_base.errors import InputError
 from lfo_base.poses import rotation_about
 
 LIFT = 0.10  # m, along the detach direction
-BACK_OFF = (0.0, 0.005, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips
+BACK_OFF = (0.0, 0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips
+PROBE_RESTARTS = 2  # IK restarts for a look at the open hand at a pinch's grasp pose (unreached: no pruning)
 PHYSICS_TRIES = 4  # candidates simulated at most before a plan gives up
+STAGES = ("in physics", "closing the hand", "opening the hand", "moving to")  # a rejection's stage: the first got furthest
 RETREAT = 0.10  # m, along the depart direction
 WIPE_STROKE = 0.10  # m, either side
 UP = np.array([0.0, 0.0, 1.0])
@@ -246,8 +248,13 @@ def plan_skill(
             break
         plan.candidates_tried += 1
         hand_closed = plan.hand_closed
-        # A pinch may hold the object nearer the fingertips where the hand or the fingertips would touch.
-        for back in BACK_OFF if grasp.contact == "pads" else (0.0,):
+        # A pinch may hold the object nearer the fingertips where the hand or the fingertips would
+        # touch, at least as far back as the open hand at the grasp reaches into the table.
+        backs = _pinch_backs(robot, world, candidate, hand_open, backend) if grasp.contact == "pads" else [0.0]
+        if isinstance(backs, Stop):
+            plan.rejected.append(_rejection(candidate.rank, candidate.label, backs))
+            continue
+        for back in backs:
             trial = _backed_off(candidate, back)
             steps = [_grasp_step(trial)] + manipulation(goals, trial, scene.pose.translation, destination, base)
             failure, where = _execute(robot, world, candidate.rank, steps, hand_open, hand_closed, backend)
@@ -269,6 +276,46 @@ def plan_skill(
             break
     flags.append("no feasible grasp candidate")
     return plan
+
+
+def furthest_reason(rejected: list[dict]) -> str:
+    """Why the candidate that got furthest (into physics, past closing the hand, along the motions
+    to the latest waypoint) was rejected; the best-ranked one among equals; "no grasp candidate"."""
+    if not rejected:
+        return "no grasp candidate"
+
+    def progress(entry: dict) -> tuple:
+        reason = entry["reason"]
+        stage = next((len(STAGES) - i for i, start in enumerate(STAGES) if reason.startswith(start)), 0)
+        return (stage, entry.get("q") is not None)
+
+    return max(rejected, key=progress)["reason"]  # max keeps the first of equals: the best-ranked
+
+
+def _pinch_backs(robot, world: SkillWorld, candidate: GraspCandidate, hand_open, backend) -> list[float] | Stop:
+    """The back-offs of :data:`BACK_OFF` worth trying for a pinch: those that lift the open hand
+    out of the table where, at the grasp pose itself, it reaches into it (a necessary condition,
+    whatever the arm's posture: the hand's pose and posture are the same); a :class:`Stop` when
+    none does."""
+    from robots.ik import solve
+
+    home = robot.with_hand(robot.home, hand_open)
+    reached = solve(robot, candidate.pose, seed_q=home, backend=backend, max_restarts=PROBE_RESTARTS, rng=candidate.rank)
+    if not reached.converged:
+        return list(BACK_OFF)  # the motions find out why
+    in_table = [c for c in world.free(reached.q).below(0.0) if TABLE in (c.first, c.second)]
+    hand = set(world.contact_links)
+    depth = max((-c.distance for c in in_table if {c.first, c.second} & hand), default=0.0)
+    rise = max(float(-candidate.approach[2]), 1e-9)  # m up per m backed off
+    backs = [b for b in BACK_OFF if b * rise >= depth]
+    if backs:
+        return backs
+    links = tuple(sorted({name for c in in_table for name in (c.first, c.second)}))
+    message = (
+        f"the open hand at the grasp reaches {depth * 1e3:.1f} mm into the table, "
+        f"further than a pinch backs off ({BACK_OFF[-1] * 1e3:.0f} mm)"
+    )
+    return Stop(message, reached.q, links)
 
 
 def _rejection(rank: int, label: str, stop: Stop) -> dict:
@@ -311,7 +358,7 @@ def _backed_off(candidate: GraspCandidate, distance: float) -> GraspCandidate:
     back = -distance * candidate.approach
     return replace(
         candidate,
-        grip=f"{candidate.grip} {distance * 1e3:.0f} mm out",
+        grip=f"{candidate.grip} {round(distance * 1e3, 1):g} mm out",
         pose=pin.SE3(candidate.pose.rotation, candidate.pose.translation + back),
         pregrasp=pin.SE3(candidate.pregrasp.rotation, candidate.pregrasp.translation + back),
     )

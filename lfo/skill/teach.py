@@ -148,7 +148,7 @@ class Teacher:
 def _plan_clauses(robot, hand_map, obj, scene, grasp_type, goals, clauses, backend, physics, partial):
     """The plan of every goal; when it fails, the clauses say why, and with ``partial`` the longest
     prefix of the goals that plans (then a lift) is taken instead, flagged."""
-    from lfo.skill.plan import Goal, plan_skill
+    from lfo.skill.plan import Goal, furthest_reason, plan_skill
 
     def plan(these):
         return plan_skill(robot, hand_map, obj, scene, grasp_type, these, backend=backend, physics=physics)
@@ -156,7 +156,7 @@ def _plan_clauses(robot, hand_map, obj, scene, grasp_type, goals, clauses, backe
     full = plan(goals)
     if full.feasible:
         return full
-    why = full.rejected[-1]["reason"] if full.rejected else "no grasp candidate"
+    why = furthest_reason(full.rejected)
     planned = [c for c in clauses if c.planned]
     notes = [c.reason for c in planned]  # an unknown verb's note, say
     for c in planned:
@@ -386,10 +386,10 @@ def summary_lines(t: Teaching) -> list[str]:
             f"skills {' -> '.join(s.skill.value for s in rec.skills)}"
         )
     else:
-        reasons = rec.rejected_candidates
-        lines.append(
-            f"robot {rec.robot.name}: NOT feasible" + (f" (last reason: {reasons[-1].reason})" if reasons else "")
-        )
+        from lfo.skill.plan import furthest_reason
+
+        reasons = [c.model_dump() for c in rec.rejected_candidates]
+        lines.append(f"robot {rec.robot.name}: NOT feasible" + (f" ({furthest_reason(reasons)})" if reasons else ""))
     for flag in rec.flags:
         lines.append(f"  flag: {flag}")
     return lines

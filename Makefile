@@ -6,9 +6,13 @@ STAMP := $(VENV)/.installed
 
 .PHONY: install demo test fuzz model calibrate clean
 
+# An editable install leaves the project's modules uncompiled: compileall compiles them as a
+# regular install does (Python still recompiles any that change), so that start-up does not
+# depend on PYTHONDONTWRITEBYTECODE.
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -e ".[test,bench]"
+	$(BIN)/python -m compileall -q lfo lfo_base robots grasp_map
 	touch $(STAMP)
 
 install: $(STAMP)

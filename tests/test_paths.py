@@ -1,5 +1,9 @@
 """Dense paths and their timing: sample spacing, continuity, collisions stop a path, limits hold."""
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -65,3 +69,17 @@ def test_planned_paths_are_continuous_and_timed_within_the_limits(planned):
     grasp = plan.steps[0]
     gaps = np.diff(grasp.times)
     assert np.isclose(gaps[-1], DWELL)  # the hand closes last, on its own
+
+
+def test_toppra_loads_without_matplotlib_and_still_finds_it_on_use():
+    code = (
+        "import sys\n"
+        "from lfo.skill.timing import _import_toppra\n"
+        "toppra = _import_toppra()\n"
+        "import toppra.parametrizer as p\n"
+        "print('matplotlib' in sys.modules)\n"
+        "print(callable(p.plt.figure), 'matplotlib.pyplot' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() == ["False", "True", "True"]

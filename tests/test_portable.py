@@ -81,7 +81,8 @@ def test_lfo_onnx_refuses_to_overwrite_its_checkpoint(tmp_path):
 
 
 def test_recognition_and_teaching_run_without_torch(tmp_path):
-    """recognize and teach on an image never import torch (the ONNX model runs with onnxruntime)."""
+    """recognize and teach on an image never import torch (the ONNX model runs with onnxruntime),
+    nor matplotlib (toppra's plotting helpers get a stand-in)."""
     from PIL import Image
 
     image = tmp_path / "hand.png"
@@ -91,7 +92,7 @@ def test_recognition_and_teaching_run_without_torch(tmp_path):
         "for argv in ({recognize}, {teach}):\n"
         "    code = lfo.cli.main(argv)\n"
         "    assert code == 0, code\n"
-        "print(sorted(m for m in ('torch', 'torchvision') if m in sys.modules))\n"
+        "print(sorted(m for m in ('torch', 'torchvision', 'matplotlib') if m in sys.modules))\n"
     ).format(
         recognize=["recognize", "--image", str(image), "--object", "apple", "--json"],
         teach=["teach", "--image", str(image), "--instruction", "Pick up the apple", "-o", str(tmp_path / "r.yaml"), "--no-physics"],

@@ -72,32 +72,38 @@ def _topp(robot, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return times, velocities
 
 
-class _PyplotOnUse(types.ModuleType):
-    """Stands in for ``matplotlib.pyplot`` in toppra's namespace: the real module is imported
-    the first time toppra (a plotting helper) uses it."""
+class _OnUse(types.ModuleType):
+    """Stands in for a module (``matplotlib``, ``matplotlib.pyplot``) in toppra's namespace: the
+    real module is imported the first time toppra (a plotting helper) uses it."""
 
     def __getattr__(self, name):
         import importlib
 
-        if sys.modules.get("matplotlib.pyplot") is self:
-            del sys.modules["matplotlib.pyplot"]
-        return getattr(importlib.import_module("matplotlib.pyplot"), name)
+        if name.startswith("__"):
+            raise AttributeError(name)
+        if sys.modules.get(self.__name__) is self:
+            del sys.modules[self.__name__]
+        return getattr(importlib.import_module(self.__name__), name)
 
 
 def _import_toppra():
-    """toppra, imported without loading ``matplotlib.pyplot``: toppra imports pyplot at import
-    time for plotting helpers lfo never calls, and pyplot costs a quarter of a second of every
-    ``lfo teach``. Where pyplot is already loaded, toppra gets it as usual."""
-    if "toppra" not in sys.modules and "matplotlib.pyplot" not in sys.modules:
-        placeholder = _PyplotOnUse("matplotlib.pyplot")
-        sys.modules["matplotlib.pyplot"] = placeholder
+    """toppra, imported without loading matplotlib: toppra imports ``matplotlib.pyplot`` at
+    import time for plotting helpers lfo never calls, and matplotlib costs a quarter of a
+    second of every ``lfo teach`` (0.07 s for the package alone). Where matplotlib is already
+    loaded, toppra gets it as usual."""
+    if "toppra" not in sys.modules and "matplotlib" not in sys.modules:
+        package, pyplot = _OnUse("matplotlib"), _OnUse("matplotlib.pyplot")
+        package.__path__ = []  # a package, so that ``import matplotlib.pyplot`` finds the stand-in below
+        package.pyplot = pyplot
+        sys.modules.update({"matplotlib": package, "matplotlib.pyplot": pyplot})
         try:
             import toppra
             import toppra.algorithm
             import toppra.constraint  # noqa: F401
         finally:
-            if sys.modules.get("matplotlib.pyplot") is placeholder:
-                del sys.modules["matplotlib.pyplot"]
+            for name, placeholder in (("matplotlib", package), ("matplotlib.pyplot", pyplot)):
+                if sys.modules.get(name) is placeholder:
+                    del sys.modules[name]
     import toppra
     import toppra.algorithm
     import toppra.constraint  # noqa: F401

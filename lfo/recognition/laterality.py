@@ -51,6 +51,11 @@ class LateralityHead:
         return cls(_array(data["mean"]), _array(data["scale"]), _array(data["weights"]), float(data["bias"]), dict(data.get("info", {})))
 
 
+def mirrored(images: np.ndarray) -> np.ndarray:
+    """(N, H, W, 3) images reflected left to right: a right hand made a left one, and back."""
+    return np.ascontiguousarray(np.asarray(images)[:, :, ::-1])
+
+
 def hand_of(p_left: float, reliable: bool) -> str:
     """"left", "right", "unsure" (between the thresholds) or "unknown" (unreliable image)."""
     if not reliable:

@@ -127,7 +127,7 @@ def assess_hands(recognizer, images: np.ndarray):
     right hands, sees a right one; its hand entry keeps ``p_left`` of the image as given."""
     from dataclasses import replace
 
-    from lfo.recognition.laterality import hand_of
+    from lfo.recognition.laterality import hand_of, mirrored
 
     evidence = recognizer.assess(images)
     if evidence.p_left is None:
@@ -138,7 +138,7 @@ def assess_hands(recognizer, images: np.ndarray):
     ]
     left = [i for i, h in enumerate(hands) if h["hand"] == "left"]
     if left:
-        again = recognizer.assess(np.ascontiguousarray(np.asarray(images)[left][:, :, ::-1]))
+        again = recognizer.assess(mirrored(np.asarray(images)[left]))
         p, scores = evidence.p.copy(), evidence.scores.copy()
         p[left], scores[left] = again.p, again.scores
         evidence = replace(evidence, p=p, scores=scores)

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lfo.recognition.laterality import LateralityHead
+from lfo.recognition.laterality import LateralityHead, mirrored
 
 SHRINK = 0.1  # weight of the mean variance in the shared covariance
 QUANTILE = 0.99  # of the held-out look's scores: the threshold (1 % of those images flagged)
@@ -168,13 +168,8 @@ def calibrate(recognizer, fit_path, heldout_path, taxonomy, progress: bool = Tru
     calibration.info.update({"fit_set": str(fit_path), "heldout_set": str(heldout_path)})
     calibration.laterality = fit_laterality(
         fit_features,
-        recognizer.features_and_logits(_mirrored(fit.images))[0],
+        recognizer.features_and_logits(mirrored(fit.images))[0],
         heldout_features,
-        recognizer.features_and_logits(_mirrored(heldout.images))[0],
+        recognizer.features_and_logits(mirrored(heldout.images))[0],
     )
     return calibration
-
-
-def _mirrored(images: np.ndarray) -> np.ndarray:
-    """(N, H, W, 3) images reflected left to right: right hands made left hands."""
-    return np.ascontiguousarray(images[:, :, ::-1])

@@ -1,7 +1,7 @@
 """Jobs on local processes and on Ray: the same outputs, resume and summary, whoever runs them."""
 
 import json
-import os
+import secrets
 import socket
 import subprocess
 import sys
@@ -61,17 +61,24 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="module")
 def ray_cluster(tmp_path_factory):
-    """A one-node Ray cluster, started (and stopped) by the test, as a user starts one."""
+    """A one-node Ray cluster, started (and stopped) by the test, as a user starts one: with
+    its own authentication token (Ray's token mode, the default), which every lfo process of
+    the module finds through RAY_AUTH_TOKEN_PATH, as a node finds the token copied to it."""
     port = _free_port()
-    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
     temp = tmp_path_factory.mktemp("ray")
-    start = [str(RAY), "start", "--head", f"--port={port}", "--num-cpus=2", "--include-dashboard=false"]
-    start.append(f"--temp-dir={temp}")
-    subprocess.run(start, check=True, capture_output=True, env=env, timeout=120)
-    try:
-        yield f"127.0.0.1:{port}"
-    finally:
-        subprocess.run([str(RAY), "stop", "--force"], capture_output=True, env=env, timeout=120)
+    token = temp / "auth_token"
+    token.write_text(secrets.token_hex(32))
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("RAY_AUTH_TOKEN_PATH", str(token))
+        patch.setenv("RAY_USAGE_STATS_ENABLED", "0")
+        start = [str(RAY), "start", "--head", f"--port={port}", "--num-cpus=2", "--include-dashboard=false"]
+        start.append(f"--temp-dir={temp}")
+        started = subprocess.run(start, capture_output=True, text=True, timeout=120)
+        assert started.returncode == 0, started.stderr
+        try:
+            yield f"127.0.0.1:{port}"
+        finally:
+            subprocess.run([str(RAY), "stop", "--force"], capture_output=True, timeout=120)
 
 
 def _items(folder: Path) -> list[dict]:

@@ -35,6 +35,8 @@ TILTS = (0.0, 25.0, 50.0)  # deg: side grips are also tried with the approach ti
 CLEARANCE = 0.005  # m: the open hand must be this much wider than the object to slide over it
 SPAN_TOLERANCE = 0.002  # m: a catalog span further than this from the stand-in's is replaced by the stand-in's
 PAD_DEPTH = 0.02  # m: how far inside a deep box's near face a pinch holds it
+WALL_LEANS = np.radians(np.arange(-60.0, 60.5, 1.0))  # rad: the turns about a rim grip's axis searched for its wall's lean
+WALL_LEAN_MIN = math.radians(8.0)  # rad: a rim wall leaning less than this is pinched as stated
 ROUND_SHAPES = ("cylinder", "sphere", "ellipsoid", "bowl", "disk")
 
 
@@ -152,6 +154,28 @@ def _near_face(obj: ObjectSpec, grip: Grip, grasp: GraspPosture) -> list[Grip]:
     return [grip.model_copy(update={"center": tuple(np.asarray(grip.center) - shift)})]
 
 
+def _across_wall(obj: ObjectSpec, grip: Grip) -> Grip:
+    """A rim grip with its approach turned about the grip's axis to run along the wall it
+    pinches, the jaws closing square to it (where the stand-in is thinnest): pads laid flat on
+    a leaning wall (a bowl's flares out 36 degrees) hold it against the turn of its weight about
+    the grip, which the edges of pads closing level on it do not. As stated where the wall
+    leans less than :data:`WALL_LEAN_MIN`, or the grip is not a wall's from above (a plate's
+    rim, held from the side across its thickness, is no wall)."""
+    axis, approach = np.asarray(grip.axis, dtype=float), np.asarray(grip.approach, dtype=float)
+    if approach[2] > -0.9:
+        return grip
+    across = np.cross(axis, approach)
+    spans = np.array([obj.extent(grip.center, rotation_about(axis, lean) @ across) for lean in WALL_LEANS])
+    if spans.max() <= 0.0:
+        return grip
+    thinnest = spans == spans[spans > 0].min()
+    lean = float(WALL_LEANS[thinnest].mean())
+    if abs(lean) < WALL_LEAN_MIN:
+        return grip
+    turn = rotation_about(axis, lean)
+    return grip.model_copy(update={"approach": tuple(turn @ approach), "span": float(spans[thinnest].min())})
+
+
 def hand_pose_for(grip: Grip, obj_pose: pin.SE3, frame: HandFrameSpec, grasp: GraspPosture) -> tuple[pin.SE3, np.ndarray]:
     """(pose of the hand link, approach direction) that holds ``grip`` of the object at ``obj_pose``."""
     axes = frame.axes()
@@ -191,11 +215,14 @@ def grasp_candidates(
 
 def _grip_ways(obj: ObjectSpec, stated: Grip, frame: HandFrameSpec, grasp: GraspPosture) -> list[tuple[str, Grip]]:
     """(label, grip) of every way to hold a catalog grip: as stated (with the span the stand-in
-    has across it, where its centre is inside the stand-in), across a side that fits
+    has across it, where its centre is inside the stand-in; a rim pinched square to its wall,
+    :func:`_across_wall`), across a side that fits
     (:func:`_held_across`), and each of those near a deep box's face (:func:`_near_face`)."""
     measured = obj.extent(stated.center, np.cross(stated.axis, stated.approach))
     if measured > 0 and abs(measured - stated.span) > SPAN_TOLERANCE:
         stated = stated.model_copy(update={"span": measured})
+    if stated.kind == "rim":
+        stated = _across_wall(obj, stated)  # square to a leaning wall
     ways = []
     for way in (stated, *_held_across(obj, stated, frame)):
         across = stated.kind if way is stated else f"{stated.kind} across {way.span * 1e3:.0f} mm"

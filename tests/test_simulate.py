@@ -62,6 +62,30 @@ def test_the_panda_holds_a_mug_by_its_rim_in_a_sphere_grasp(teacher):
     assert pick.checks["lifted_m"] >= LIFT and pick.checks["moved_in_hand_m"] < 0.01
 
 
+@pytest.mark.parametrize(
+    "what, grasp, thickness",
+    [("metal bowl", "extension_type", 0.004), ("wine glass", "precision_sphere", 0.003)],
+)
+def test_the_panda_lifts_a_bowl_and_a_wine_glass_by_the_rim_jaws_square_to_the_leaning_wall(teacher, what, grasp, thickness):
+    """Level jaws on the bowl's wall (flaring 36 degrees) let it turn out of the grip as it
+    rises; pads laid on it hold it. The wine glass's 89 mm bowl is wider than the jaws open."""
+    record = teacher.teach(None, f"Pick up the {what}", "panda", default_scene(), grasp_type=grasp).record
+    assert record.feasible, record.rejected_candidates[0].reason
+    grasp_step = record.skills[0]
+    assert grasp_step.grip.startswith("rim") and grasp_step.span_m == pytest.approx(thickness, abs=5e-4)
+    pick = next(s for s in record.verification.physics.steps if s.skill is Skill.PICK)
+    assert pick.checks["lifted_m"] >= LIFT and pick.checks["turned_in_hand_rad"] < 0.2  # the bowl settles 8 deg
+    assert -0.99 < grasp_step.approach_direction[2] < -0.5  # down along the wall, not straight down
+
+
+def test_a_heavy_pan_turning_out_of_the_jaws_is_refused_saying_so(teacher):
+    """0.95 kg hanging 0.25 m from a round handle the jaws close across: the weight turns it."""
+    record = teacher.teach(None, "Pick up the skillet", "panda", default_scene(), grasp_type="small_diameter").record
+    assert not record.feasible
+    reason = record.rejected_candidates[0].reason
+    assert reason.startswith("in physics, PICK: the object rose") and "deg in the hand" in reason
+
+
 def test_flat_things_on_the_table_lift_a_spatula_by_its_handle_and_a_sponge_across_its_width(teacher):
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert spatula.feasible and spatula.skills[0].grip.startswith("handle"), spatula.skills[0].grip

@@ -81,3 +81,16 @@ def test_spans_come_from_the_stand_in_and_a_grip_wider_than_the_jaws_is_held_acr
         assert behind == pytest.approx(0.0485 - 0.02 if tcp.grip.endswith("near face") else 0.0, abs=1e-6)
     # a grip that fits the hand is not held any other way
     assert {c.grip for c in _candidates("chip_can", "large_diameter", hand="panda_gripper")} == {"body"}
+
+
+@pytest.mark.parametrize("obj, lean_deg, wall", [("metal_bowl", 35.7, 0.004), ("wine_glass", 18.8, 0.003), ("mug", 0.0, 0.005)])
+def test_a_rim_is_pinched_square_to_its_wall(obj, lean_deg, wall):
+    """The approach runs down the wall (the bowl's flares out, the glass's leans in near its
+    rim), so the jaws close across its thickness; a straight cup wall is pinched from above."""
+    rims = [c for c in _candidates(obj, "prismatic_2_finger", hand="panda_gripper") if c.grip == "rim" and not c.rejected]
+    assert rims
+    for c in rims:
+        assert np.degrees(np.arccos(-c.approach[2])) == pytest.approx(lean_deg, abs=1.5)
+        assert c.span == pytest.approx(wall, abs=6e-4)  # the thickness, measured square to the wall
+    plate = [c for c in _candidates("plate", "extension_type", hand="panda_gripper") if c.grip == "rim"]
+    assert all(abs(c.approach[2]) < 1e-9 for c in plate)  # a plate's rim is held from the side, as stated

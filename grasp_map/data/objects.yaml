@@ -169,12 +169,19 @@ objects:
     parts:
       - {role: foot, cylinder: 0.033, fromto: [0, 0, 0, 0, 0, 0.004]}
       - {role: stem, cylinder: 0.0045, fromto: [0, 0, 0.004, 0, 0, 0.070]}
-      - {role: bowl, ellipsoid: [0.0445, 0.0445, 0.040], pos: [0, 0, 0.100], alpha: 0.45}
-      - {role: inside, cylinder: 0.037, fromto: [0, 0, 0.1245, 0, 0, 0.1255], alpha: 0.6}
+      - {role: bowl, ellipsoid: [0.0445, 0.0445, 0.040], pos: [0, 0, 0.100], alpha: 0.45, collide: false}
+      - {role: inside, cylinder: 0.037, fromto: [0, 0, 0.1245, 0, 0, 0.1255], alpha: 0.6, collide: false}
+      # the bowl collides as a 3 mm glass wall (two cones through the ellipsoid at its bottom,
+      # its widest and its rim) and its bottom: hollow, so a hand may hold the rim
+      - {role: wall, shell: [0.0294, 0.0445], wall: 0.003, fromto: [0, 0, 0.070, 0, 0, 0.100], drawn: false}
+      - {role: wall, shell: [0.0445, 0.036], wall: 0.003, fromto: [0, 0, 0.100, 0, 0, 0.125], drawn: false}
+      - {role: bottom, cylinder: 0.0294, fromto: [0, 0, 0.066, 0, 0, 0.072], drawn: false}
     grips:
       stem: {center: [0, 0, 0.040], axis: [0, 0, 1], approach: [1, 0, 0], span: 0.009}
       top: {center: [0, 0, 0.122], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.089, depth: 0.03}
       body: {center: [0, 0, 0.100], axis: [0, 0, 1], approach: [1, 0, 0], span: 0.089}
+      # from above, across the wall 7 mm below the rim (3 mm thick, 3.2 mm across where it leans in 19 degrees)
+      rim: {center: [-0.0369, 0, 0.118], axis: [0, 1, 0], approach: [0, 0, -1], span: 0.0032, depth: 0.015}
   metal_bowl:
     ycb_id: 024_bowl
     shape: bowl

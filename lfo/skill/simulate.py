@@ -38,6 +38,7 @@ HOLD = 1.0  # s: the arm holds still after the lift, and the object must stay in
 LIFT = 0.08  # m: how far the object must rise with the hand
 CARRY = 0.02  # m: how close to the destination a carried or placed object must end
 DROP = 0.01  # m: how far the object may move in the hand while held
+TURNED = math.radians(10.0)  # rad: a failed lift names a turn of the object in the hand past this
 PENETRATION = 0.005  # m: deeper contacts are a failure
 ARM_KP, HAND_KP = 4000.0, 20.0  # N m/rad (N/m): position servo stiffness of arm and hand joints
 DEFAULT_DENSITY = 500.0  # kg/m^3, for objects the catalog gives no mass
@@ -330,6 +331,7 @@ class _Run:
         self.penetration, self.unexpected, self.deepest = 0.0, set(), ""
         self.start = physics.scene.pose
         self.quality: dict = {"contacts": 0, "links": [], "epsilon": 0.0}
+        self.grasped = pin.SE3.Identity()  # the object in the tool frame once the hand has closed
         self.on_tick = None  # called after every servo tick (the frames' camera)
 
     def execute(self) -> Simulation:
@@ -395,6 +397,7 @@ class _Run:
             checks["pushed_by_grasp_m"] = round(float(np.linalg.norm(p.object_pose().translation - self.start.translation)), 4)
             if not checks["contact_links"]:
                 problem = "the hand closed without touching the object"
+            self.grasped = p.tool_pose().actInv(p.object_pose())
             return True, StepOutcome(kind.value, problem is None, checks, problem)
         if kind is Skill.RELEASE:
             self._watch(0.3)
@@ -410,8 +413,12 @@ class _Run:
         if kind is Skill.PICK:
             rise = float(p.object_pose().translation[2] - self.start.translation[2])
             checks["lifted_m"] = round(rise, 4)
+            turned = float(np.linalg.norm(pin.log3(self.grasped.rotation.T @ p.tool_pose().actInv(p.object_pose()).rotation)))
+            checks["turned_in_hand_rad"] = round(turned, 4)  # since the hand closed: a grip that cannot hold its weight's torque
             if rise < LIFT:
                 problem = f"the object rose {rise * 1e3:.0f} mm, not {LIFT * 1e3:.0f}"
+                if turned > TURNED:
+                    problem += f" (it turned {math.degrees(turned):.0f} deg in the hand)"
         if problem is None and drift > DROP:
             problem = f"the object slipped {drift * 1e3:.0f} mm in the hand"
         if problem is None and kind in (Skill.BRING, Skill.PLACE):

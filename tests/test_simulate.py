@@ -108,6 +108,17 @@ def test_the_allegro_hand_wraps_a_can_across_its_finger_bases_thumb_opposed_to_t
     assert physics.grasp_quality.epsilon > 0
 
 
+def test_the_allegro_hand_pinches_a_knife_handle_off_the_table_fingertips_opposed_to_the_thumb(teacher):
+    """Palm down, index and middle straight out of the palm, the thumb reaching to their height:
+    the 12 mm fingertip spheres are the hand's lowest points and close across the 16 mm handle."""
+    record = teacher.teach(None, "Pick up the knife", "ur5_allegro", default_scene(), grasp_type="prismatic_2_finger").record
+    assert record.feasible, record.rejected_candidates[0].reason
+    quality = record.verification.physics.grasp_quality
+    assert {"link_15.0_tip", "link_3.0_tip", "link_7.0_tip"} <= set(quality.links) and quality.epsilon > 0
+    pick = next(s for s in record.verification.physics.steps if s.skill is Skill.PICK)
+    assert pick.checks["lifted_m"] >= LIFT
+
+
 def test_a_place_ends_at_the_destination(teacher):
     record = teacher.teach(None, "Put the apple on the plate", "panda", default_scene(), grasp_type="power_sphere").record
     assert record.feasible, record.rejected_candidates[0].reason

@@ -413,11 +413,12 @@ def test_an_infeasible_pair_is_explained_by_the_candidate_that_got_furthest():
 
 
 def test_a_pinch_whose_open_hand_is_in_the_table_at_the_grasp_is_refused_without_its_motions():
-    """The Allegro's straight open fingers reach past a fork on the table by more than a pinch
-    backs off: said at once, from the grasp pose alone, with the links in the table."""
+    """A plate's rim, 14 mm above the table, pinched from the side: the Allegro's opposed thumb
+    (and the palm above it) are further into the table than a pinch backs off, said at once,
+    from the grasp pose alone, with the links in the table."""
     robot = load_robot("ur5_allegro")
     hand_map = hand_map_for(robot)
-    plan = plan_skill(robot, hand_map, default_catalog()["fork"], default_scene(), "tripod", "pick", physics=False)
+    plan = plan_skill(robot, hand_map, default_catalog()["plate"], default_scene(), "prismatic_4_finger", "pick", physics=False)
     assert not plan.feasible and plan.rejected
     for entry in plan.rejected:
         depth = float(re.search(r"reaches ([\d.]+) mm into the table", entry["reason"]).group(1))

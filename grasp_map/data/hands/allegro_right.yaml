@@ -72,34 +72,54 @@ grasps:
                  joint_9.0: 1.0, joint_10.0: 1.1, joint_11.0: 0.9}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingers hook where a human uses four; the thumb rests unopposed beside the index"
+  # Pinches are fingertip pinches with the palm facing the object (from above for a thing on
+  # the table): the fingers straight out of the palm (joint 1 at 1.45-1.6 rad), the thumb
+  # reaching to their height 3-4 mm nearer the palm, so that the 12 mm fingertip spheres are
+  # the hand's lowest points; the object sits between the tips (object_offset: 12 cm out of the
+  # palm, 5.5 cm back toward the wrist), the fingers closing toward the thumb along the palm,
+  # every tip rising as it closes (searched by forward kinematics on the URDF). Handles under
+  # about 8 mm high (fork, spoon) are touched but slip out: the tips' spheres meet them only
+  # at their top edges. The pinches that reached for an edge along straight open fingers put
+  # those fingers 25-50 mm into the table.
   prismatic_4_finger:
     contact: pads
-    object_approach: fingers
+    object_offset: [-0.055, 0.0105, 0.035]
     fingers: [thumb, index, middle, ring]
-    aperture: [0.005, 0.05]
-    grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
-            joint_9.0: 0.9, joint_10.0: 0.3, joint_11.0: 0.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
-    grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_9.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
+    aperture: [0.004, 0.04]
+    grasp: {joint_0.0: 0.0, joint_1.0: 1.6, joint_2.0: 0.2, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.6, joint_6.0: 0.2, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.6, joint_10.0: 0.2, joint_11.0: 0.0, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.4, joint_15.0: 0.4}
+    grasp_wide: {joint_0.0: 0.0, joint_1.0: 1.5, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.5, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 0.1, joint_11.0: 0.0, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.0, joint_15.0: 0.9}
+    pregrasp: {joint_0.0: 0.0, joint_1.0: 1.45, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.45, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.45, joint_10.0: 0.1, joint_11.0: 0.0, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: -0.1, joint_15.0: 1.0}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
-    approximated: "three finger pads oppose the thumb where a human uses four"
+    approximated: "three fingertips oppose the thumb where a human uses four finger pads"
   prismatic_3_finger:
     contact: pads
-    object_approach: fingers
+    object_offset: [-0.055, 0.0105, 0.035]
     fingers: [thumb, index, middle, ring]
-    aperture: [0.005, 0.05]
-    grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
-            joint_9.0: 0.9, joint_10.0: 0.3, joint_11.0: 0.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
-    grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_9.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
+    aperture: [0.004, 0.04]
+    grasp: {joint_0.0: 0.0, joint_1.0: 1.6, joint_2.0: 0.2, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.6, joint_6.0: 0.2, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.6, joint_10.0: 0.2, joint_11.0: 0.0, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.4, joint_15.0: 0.4}
+    grasp_wide: {joint_0.0: 0.0, joint_1.0: 1.5, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.5, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 0.1, joint_11.0: 0.0, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.0, joint_15.0: 0.9}
+    pregrasp: {joint_0.0: 0.0, joint_1.0: 1.45, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.45, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.45, joint_10.0: 0.1, joint_11.0: 0.0, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: -0.1, joint_15.0: 1.0}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
+    approximated: "fingertips oppose the thumb where a human uses the finger pads"
   prismatic_2_finger:
     contact: pads
-    object_approach: fingers
+    object_offset: [-0.055, 0.0105, 0.035]
     fingers: [thumb, index, middle]
-    aperture: [0.005, 0.05]
-    grasp: {joint_1.0: 0.9, joint_2.0: 0.3, joint_3.0: 0.2, joint_5.0: 0.9, joint_6.0: 0.3, joint_7.0: 0.2,
-            joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.5, joint_15.0: 0.4}
-    grasp_wide: {joint_1.0: 0.6, joint_5.0: 0.6, joint_13.0: 0.3, joint_14.0: 0.3}
+    aperture: [0.004, 0.04]
+    grasp: {joint_0.0: 0.0, joint_1.0: 1.6, joint_2.0: 0.2, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.6, joint_6.0: 0.2, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.4, joint_15.0: 0.4}
+    grasp_wide: {joint_0.0: 0.0, joint_1.0: 1.5, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.5, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.0, joint_15.0: 0.9}
+    pregrasp: {joint_0.0: 0.0, joint_1.0: 1.45, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.45, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: -0.1, joint_15.0: 1.0}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
+    approximated: "fingertips oppose the thumb where a human uses the finger pads; the ring finger curled away"
   power_disk:
     contact: palm
     object_offset: [0.05, 0, 0]
@@ -131,12 +151,17 @@ grasps:
     approximated: "four pads where a human uses five"
   tripod:
     contact: pads
-    object_approach: fingers
+    object_offset: [-0.055, 0.0105, 0.035]
     fingers: [thumb, index, middle]
-    aperture: [0.005, 0.03]
-    grasp: {joint_1.0: 1.0, joint_2.0: 0.6, joint_3.0: 0.4, joint_5.0: 1.0, joint_6.0: 0.6, joint_7.0: 0.4,
-            joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.35, joint_13.0: 0.6, joint_14.0: 0.6, joint_15.0: 0.5}
+    aperture: [0.004, 0.03]
+    grasp: {joint_0.0: 0.0, joint_1.0: 1.6, joint_2.0: 0.2, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.6, joint_6.0: 0.2, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.4, joint_15.0: 0.4}
+    grasp_wide: {joint_0.0: 0.0, joint_1.0: 1.5, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.5, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.0, joint_15.0: 0.9}
+    pregrasp: {joint_0.0: 0.0, joint_1.0: 1.45, joint_2.0: 0.1, joint_3.0: 0.0, joint_4.0: 0.0, joint_5.0: 1.45, joint_6.0: 0.1, joint_7.0: 0.0,
+            joint_8.0: 0.0, joint_9.0: 1.5, joint_10.0: 1.6, joint_11.0: 1.2, joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: -0.1, joint_15.0: 1.0}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
+    approximated: "the index and middle tips side by side oppose the thumb; the ring finger curled away"
   extension_type:
     contact: pads
     object_approach: fingers

@@ -94,3 +94,10 @@ def test_a_rim_is_pinched_square_to_its_wall(obj, lean_deg, wall):
         assert c.span == pytest.approx(wall, abs=6e-4)  # the thickness, measured square to the wall
     plate = [c for c in _candidates("plate", "extension_type", hand="panda_gripper") if c.grip == "rim"]
     assert all(abs(c.approach[2]) < 1e-9 for c in plate)  # a plate's rim is held from the side, as stated
+
+
+def test_a_wrap_too_wide_for_the_jaws_at_the_body_falls_back_to_the_neck():
+    """The glass cleaner is 80 mm across its body: the Panda's medium wrap takes its 30 mm neck."""
+    candidates = _candidates("glass_cleaner", "medium_wrap", hand="panda_gripper")
+    assert all(c.rejected and "does not fit" in c.rejected for c in candidates if c.grip.startswith("body"))
+    assert [c for c in candidates if c.grip == "neck" and not c.rejected][0].span == pytest.approx(0.030, abs=1e-3)

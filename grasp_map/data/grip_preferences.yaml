@@ -1,6 +1,7 @@
 # Which grip of an object each grasp type uses, in order of preference (first grip the
 # object has wins). Grip kinds are defined per object in objects.yaml.
-# Palm-opposition wraps hold the body or a handle; pad-opposition pinches hold handles,
+# Palm-opposition wraps hold the body or a handle (a medium wrap also a bottle's neck, where the
+# body is too wide for the hand); pad-opposition pinches hold handles,
 # edges and rims; sphere and disk grasps come from the top, or hold the rim of a cup or a
 # bowl too wide for the hand (the fingertips of a human's sphere grasp ring the rim).
 format: lfo-grip-preferences
@@ -8,7 +9,7 @@ version: 1
 grasp_types:
   large_diameter: [body]
   small_diameter: [handle, stem, neck, body]
-  medium_wrap: [body, handle]
+  medium_wrap: [body, handle, neck]
   adducted_thumb: [handle, neck, body]
   prismatic_4_finger: [edge, rim, handle, body]
   prismatic_3_finger: [stem, handle, edge, rim, body]

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import numpy as np
 import pinocchio as pin
@@ -116,12 +117,12 @@ def _turns(obj: ObjectSpec, grip: str):
     return range(0, 360, 45) if obj.shape in ROUND_SHAPES else (0, 180)
 
 
-def _held_across(obj: ObjectSpec, grip: Grip, frame: HandFrameSpec) -> list[Grip]:
-    """A grip wider than the hand opens, held another way through the same centre: the hand
+def _held_across(obj: ObjectSpec, grip: Grip, aperture: float) -> list[Grip]:
+    """A grip wider than the hand opens (``aperture``, m), held another way through the same centre: the hand
     turned a quarter about the approach, and on a box also from an adjacent side (the opposite
     sides come from the half turns of :func:`_turns`). Each way's span (and a new approach's
     depth) is measured on the stand-in. The ways that fit, narrowest first."""
-    if grip.span <= frame.max_aperture - CLEARANCE:
+    if grip.span <= aperture - CLEARANCE:
         return []
     approach, axis = np.asarray(grip.approach), np.asarray(grip.axis)
     approaches = [approach]
@@ -135,7 +136,7 @@ def _held_across(obj: ObjectSpec, grip: Grip, frame: HandFrameSpec) -> list[Grip
                 continue
             u = u / np.linalg.norm(u)
             span = obj.extent(grip.center, np.cross(u, a))
-            if not 0.0 < span <= frame.max_aperture - CLEARANCE:
+            if not 0.0 < span <= aperture - CLEARANCE:
                 continue
             update = {"axis": tuple(u), "approach": tuple(a), "span": span}
             if a is not approach:
@@ -144,11 +145,11 @@ def _held_across(obj: ObjectSpec, grip: Grip, frame: HandFrameSpec) -> list[Grip
     return [g for _, g in sorted(ways, key=lambda w: w[0])]
 
 
-def _near_face(obj: ObjectSpec, grip: Grip, grasp: GraspPosture) -> list[Grip]:
+def _near_face(obj: ObjectSpec, grip: Grip, contact: str) -> list[Grip]:
     """A pinch of a box deeper than twice :data:`PAD_DEPTH` along the approach may also hold it
     that far inside the near face, where the box is as wide as at its centre and the hand stays
     out of it (a heavy box held off its centre may turn in the hand, so the centre comes first)."""
-    if grasp.contact != "pads" or obj.shape not in ("box", "thin_box") or grip.depth <= 2 * PAD_DEPTH:
+    if contact != "pads" or obj.shape not in ("box", "thin_box") or grip.depth <= 2 * PAD_DEPTH:
         return []
     shift = np.asarray(grip.approach) * (grip.depth / 2 - PAD_DEPTH)
     return [grip.model_copy(update={"center": tuple(np.asarray(grip.center) - shift)})]
@@ -202,7 +203,7 @@ def grasp_candidates(
     prefs = [k for k in grip_preferences().get(grasp.grasp_type, ()) if k in obj.grips]
     out = []
     for order, kind in enumerate(prefs):
-        for label, base_grip in _grip_ways(obj, obj.grips[kind], frame, grasp):
+        for label, base_grip in _grip_ways(obj.model_dump_json(), kind, frame.max_aperture, grasp.contact):
             for yaw_deg in _turns(obj, kind):
                 for flipped in (False, True):
                     for tilt in TILTS if abs(base_grip.approach[2]) < 0.3 else (0.0,):
@@ -213,19 +214,25 @@ def grasp_candidates(
     return [replace(c, rank=i) for i, c in enumerate(out)]
 
 
-def _grip_ways(obj: ObjectSpec, stated: Grip, frame: HandFrameSpec, grasp: GraspPosture) -> list[tuple[str, Grip]]:
-    """(label, grip) of every way to hold a catalog grip: as stated (with the span the stand-in
+@lru_cache(maxsize=256)
+def _grip_ways(obj_json: str, kind: str, aperture: float, contact: str) -> tuple[tuple[str, Grip], ...]:
+    """(label, grip) of every way to hold the stand-in's (``obj_json``, an :class:`ObjectSpec`
+    as JSON) grip ``kind`` with a hand that opens ``aperture`` m, its grasp's ``contact`` "palm" or
+    "pads"; measured on the stand-in once for each (a rim's wall alone takes a hundred
+    measurements, milliseconds each). The ways: as stated (with the span the stand-in
     has across it, where its centre is inside the stand-in; a rim pinched square to its wall,
     :func:`_across_wall`), across a side that fits
     (:func:`_held_across`), and each of those near a deep box's face (:func:`_near_face`)."""
+    obj = ObjectSpec.model_validate_json(obj_json)
+    stated = obj.grips[kind]
     measured = obj.extent(stated.center, np.cross(stated.axis, stated.approach))
     if measured > 0 and abs(measured - stated.span) > SPAN_TOLERANCE:
         stated = stated.model_copy(update={"span": measured})
     if stated.kind == "rim":
         stated = _across_wall(obj, stated)  # square to a leaning wall
     ways = []
-    for way in (stated, *_held_across(obj, stated, frame)):
+    for way in (stated, *_held_across(obj, stated, aperture)):
         across = stated.kind if way is stated else f"{stated.kind} across {way.span * 1e3:.0f} mm"
         ways.append((across, way))
-        ways += [(f"{across} near face", near) for near in _near_face(obj, way, grasp)]
-    return ways
+        ways += [(f"{across} near face", near) for near in _near_face(obj, way, contact)]
+    return tuple(ways)

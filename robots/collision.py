@@ -115,6 +115,7 @@ class CollisionWorld:
         self.robot, self.margin, self._mj = robot, margin, mujoco
         self._qpos_of, self._q_of = qpos_indices(robot, joint_addresses(self.model, robot.spec, prefix))
         self._owners, self._owner_of_geom = _owners(self.model, prefix, mujoco)
+        self._index = {name: i for i, name in enumerate(self._owners)}
         self._mocap = {
             name: int(self.model.body_mocapid[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, f"obstacle/{name}")])
             for name, o in self.obstacles.items()
@@ -147,20 +148,31 @@ class CollisionWorld:
         d.qpos[self._qpos_of] = np.asarray(q)[self._q_of]
         mj.mj_kinematics(m, d)
         mj.mj_collision(m, d)
-        skip = {frozenset(p) for p in ignore}
-        closest: dict[frozenset, Contact] = {}
-        if d.ncon:
-            pairs = self._owner_of_geom[d.contact.geom[: d.ncon]]
-            for (a, b), dist in zip(pairs, d.contact.dist[: d.ncon], strict=True):
-                if a == b:
-                    continue
-                key = frozenset((self._owners[a], self._owners[b]))
-                if key in skip or (key in closest and closest[key].distance <= dist):
-                    continue
-                first, second = sorted(key) if len(key) == 2 else (self._owners[a],) * 2
-                closest[key] = Contact(first, second, float(dist))
-        contacts = tuple(sorted(closest.values(), key=lambda c: c.distance))
-        return Clearance(min([self.margin, *(c.distance for c in contacts)]), contacts)
+        if not d.ncon:
+            return Clearance(self.margin, ())
+        owners = self._owner_of_geom[d.contact.geom[: d.ncon]]
+        keep = owners[:, 0] != owners[:, 1]
+        low, high = owners[keep].min(axis=1), owners[keep].max(axis=1)
+        codes, dist = low * len(self._owners) + high, d.contact.dist[: d.ncon][keep]
+        if ignore:
+            codes_ignored = [self._pair_code(*pair) for pair in ignore]
+            allowed = ~np.isin(codes, [c for c in codes_ignored if c is not None])
+            codes, dist, low, high = codes[allowed], dist[allowed], low[allowed], high[allowed]
+        order = np.lexsort((dist, codes))  # by pair, nearest first: the first of each pair is its closest
+        first = order[np.r_[True, codes[order][1:] != codes[order][:-1]]] if len(order) else order
+        names = self._owners
+        contacts = sorted(
+            (Contact(*sorted((names[low[i]], names[high[i]])), float(dist[i])) for i in first), key=lambda c: c.distance
+        )
+        return Clearance(min([self.margin, *(c.distance for c in contacts)]), tuple(contacts))
+
+    def _pair_code(self, first: str, second: str) -> int | None:
+        """The index code of a (link or obstacle) pair as :meth:`check` numbers pairs; None
+        for a name without collision geometry."""
+        a, b = self._index.get(first), self._index.get(second)
+        if a is None or b is None:
+            return None
+        return min(a, b) * len(self._owners) + max(a, b)
 
 
 def _add_obstacle(spec, obstacle: Obstacle, margin: float, mujoco) -> None:

@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/teach.py [--n 40] [--robot panda]
 
-Renders a small set of demonstration images (ycb-mimic, 128 px) once, then times
+Renders a set of demonstration images (ycb-mimic, 128 px, as many per pair as --n needs) once, then times
 `Teacher.teach` on each (instruction "Pick up the <object>"), split into parsing, the CNN
 forward, fusion, planning (strategy + IK for every waypoint) and writing the record.
 Target: everything except the CNN adds at most 20 % on top of it (the median ratio).
@@ -40,7 +40,8 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory() as tmp:
         data = Path(tmp) / "demos"
-        render_set("ycb-mimic", 1, 128, data, seed=3, workers=2, progress=False)
+        per_pair = -(-args.n // 53)  # enough images of the 53 (object, grasp type) pairs for --n
+        render_set("ycb-mimic", per_pair, 128, data, seed=3, workers=2, progress=False)
         rows = [line.split(",")[:3] for line in (data / "manifest.csv").read_text().splitlines()[1:]]
         demos = [(str(data / path), f"Pick up the {obj.replace('_', ' ')}") for path, obj, _ in rows][: args.n]
         teacher = Teacher(AffordanceDB.shipped())

@@ -54,11 +54,7 @@ def _topp(robot, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(len(qs)), np.zeros_like(qs)
     s = np.concatenate([[0.0], np.cumsum(steps)])
     path = toppra.SplineInterpolator(s[keep], qs[keep])
-    limit = np.where(robot.model.velocityLimit > 0, robot.model.velocityLimit, 1.0) * VELOCITY_SCALE
-    constraints = [
-        toppra.constraint.JointVelocityConstraint(np.stack([-limit, limit], axis=1)),
-        toppra.constraint.JointAccelerationConstraint(np.full((qs.shape[1], 2), [-ACCELERATION, ACCELERATION])),
-    ]
+    constraints = _constraints(robot, toppra)
     gridpoints = np.linspace(0.0, s[-1], min(200, max(20, 2 * len(qs))))
     algorithm = toppra.algorithm.TOPPRA(constraints, path, gridpoints=gridpoints, parametrizer="ParametrizeConstAccel")
     speeds = algorithm.compute_parameterization(0, 0)[1]  # (path accelerations, path speeds, ...)
@@ -70,6 +66,21 @@ def _topp(robot, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     times = np.interp(s, gridpoints, t_grid)
     velocities = path(np.clip(s, 0, s[-1]), 1) * np.interp(s, gridpoints, speeds)[:, None]
     return times, velocities
+
+
+_CONSTRAINTS: dict[str, list] = {}  # robot digest -> toppra's joint limit constraints (path-independent)
+
+
+def _constraints(robot, toppra) -> list:
+    """The velocity and acceleration constraints of ``robot``'s joints, made once per robot:
+    toppra formats its limit arrays into messages each time it builds one (a few ms a plan)."""
+    if robot.digest not in _CONSTRAINTS:
+        limit = np.where(robot.model.velocityLimit > 0, robot.model.velocityLimit, 1.0) * VELOCITY_SCALE
+        _CONSTRAINTS[robot.digest] = [
+            toppra.constraint.JointVelocityConstraint(np.stack([-limit, limit], axis=1)),
+            toppra.constraint.JointAccelerationConstraint(np.full((robot.model.nq, 2), [-ACCELERATION, ACCELERATION])),
+        ]
+    return _CONSTRAINTS[robot.digest]
 
 
 class _OnUse(types.ModuleType):

@@ -118,8 +118,8 @@ def _turns(obj: ObjectSpec, grip: str):
 
 
 def _held_across(obj: ObjectSpec, grip: Grip, aperture: float) -> list[Grip]:
-    """A grip wider than the hand opens (``aperture``, m), held another way through the same centre: the hand
-    turned a quarter about the approach, and on a box also from an adjacent side (the opposite
+    """A grip wider than the hand opens (``aperture``, m), held another way through the same
+    centre: the hand turned a quarter about the approach, and on a box also from an adjacent side (the opposite
     sides come from the half turns of :func:`_turns`). Each way's span (and a new approach's
     depth) is measured on the stand-in. The ways that fit, narrowest first."""
     if grip.span <= aperture - CLEARANCE:

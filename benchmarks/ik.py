@@ -11,7 +11,7 @@ Solvers, all in this process: lfo's two backends (robots.ik: Pinocchio Levenberg
 and mink with its limits); lfo's batch API (robots.batch_ik: all N targets in one call,
 seeded from the seed table, no time budget; its time is the call's over N, so it has no
 median or p95); the Pinocchio backend with a self-collision check of every converged
-configuration (lfo-collision: a check costs about 10 us on the Panda and 0.4 ms on the
+configuration (lfo-collision: a check costs about 15 us on the Panda and 0.2 ms on the
 UR5 + Allegro, but a random target whose every solution collides uses the whole budget, and
 its success column counts the pose alone); and the peers with their default settings (task costs, gains,
 damping) in the loop their documentation shows, given the same random restarts:

@@ -201,9 +201,9 @@ def grasp_candidates(
     toward = obj_pose.translation[:2] - np.asarray(base_position, dtype=float)[:2]
     toward = toward / (np.linalg.norm(toward) or 1.0)
     prefs = [k for k in grip_preferences().get(grasp.grasp_type, ()) if k in obj.grips]
-    out = []
+    out, obj_json = [], obj.model_dump_json()
     for order, kind in enumerate(prefs):
-        for label, base_grip in _grip_ways(obj.model_dump_json(), kind, frame.max_aperture, grasp.contact):
+        for label, base_grip in _grip_ways(obj_json, kind, frame.max_aperture, grasp.contact):
             for yaw_deg in _turns(obj, kind):
                 for flipped in (False, True):
                     for tilt in TILTS if abs(base_grip.approach[2]) < 0.3 else (0.0,):

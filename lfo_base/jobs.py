@@ -106,13 +106,12 @@ def _on_ray(fn, jobs: list, workers: int, address: str | None, init, initargs) -
             else:
                 ray.init(address=address, logging_level=logging.ERROR, log_to_driver=False)
         except (ConnectionError, RuntimeError, ValueError) as err:
-            first = str(err).splitlines()[0]
-            if type(err).__name__ == "AuthenticationError":  # Ray's token mode (its default)
+            if isinstance(err, ray.exceptions.AuthenticationError):  # Ray's token mode (its default)
                 raise InputError(
                     f"--address {address}: the cluster does not accept this machine's Ray token: copy the "
                     "head's (ray get-auth-token) to ~/.ray/auth_token or point RAY_AUTH_TOKEN_PATH at it"
                 ) from None
-            raise InputError(f"--address {address}: no Ray cluster to join ({first})") from None
+            raise InputError(f"--address {address}: no Ray cluster to join ({str(err).splitlines()[0]})") from None
     try:
         actor = ray.remote(num_cpus=1)(_Worker)
         pool = ActorPool([actor.remote(init, initargs) for _ in range(max(1, workers))])

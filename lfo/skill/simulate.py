@@ -408,12 +408,13 @@ class _Run:
             return False, StepOutcome(kind.value, problem is None, checks, problem)
         in_hand = p.tool_pose().actInv(p.object_pose())
         self._watch(HOLD if kind is Skill.PICK else 0.2)
-        drift = float(np.linalg.norm(p.tool_pose().actInv(p.object_pose()).translation - in_hand.translation))
+        held = p.tool_pose().actInv(p.object_pose())
+        drift = float(np.linalg.norm(held.translation - in_hand.translation))
         checks["moved_in_hand_m"] = round(drift, 4)
         if kind is Skill.PICK:
             rise = float(p.object_pose().translation[2] - self.start.translation[2])
             checks["lifted_m"] = round(rise, 4)
-            turned = float(np.linalg.norm(pin.log3(self.grasped.rotation.T @ p.tool_pose().actInv(p.object_pose()).rotation)))
+            turned = float(np.linalg.norm(pin.log3(self.grasped.rotation.T @ held.rotation)))
             checks["turned_in_hand_rad"] = round(turned, 4)  # since the hand closed: a grip that cannot hold its weight's torque
             if rise < LIFT:
                 problem = f"the object rose {rise * 1e3:.0f} mm, not {LIFT * 1e3:.0f}"

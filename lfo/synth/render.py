@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+import zlib
 
 import numpy as np
 
 from grasp_map.catalog import default_catalog
 from grasp_map.grips import choose_grip
 from grasp_map.hand_map import shipped_hand_map
+from lfo.synth.degrade import degrade
 from lfo.synth.hold import compute_hold, object_pose
 from lfo.synth.scene import HandScene, Lighting, View
 from lfo.synth.sets import ImageItem, SetSpec, looks
@@ -36,23 +38,30 @@ class GraspRenderer:
 
     def render(self, item: ImageItem, spec: SetSpec) -> np.ndarray:
         """(size, size, 3) uint8 image of ``item``."""
-        p = item.params
+        p, r = item.params, item.params.randomised
         look = looks()[item.object][spec.look][p.look]
-        hold, obj, grip = self.hold(item.object, item.grasp, look.scale)
+        scale = tuple(s * r.object_scale for s in look.scale) if r else look.scale
+        hold, obj, grip = self.hold(item.object, item.grasp, scale)
         posture = {j: v + p.finger_noise.get(j, 0.0) for j, v in hold.posture.items()}
         frame = self.scene.pose(self.scene.clamp({**posture, **p.wrist}))
         placed = object_pose(self.scene, hold)
         if spec.object:
-            self.scene.show_object(obj.drawn_parts, placed, look.colours, look.textures)
+            colours = (r.object_colours if r else None) or look.colours
+            textures = (r.object_textures if r else None) or look.textures
+            self.scene.show_object(obj.drawn_parts, placed, colours, textures)
         else:
             self.scene.show_object(None)
         grip_centre = placed.act(np.asarray(grip.center, dtype=float))
-        return self.scene.render(
+        image = self.scene.render(
             _view(frame, grip_centre, p),
             _lighting(p),
             p.skin_rgb,
             (p.backdrop_rgb, p.backdrop_texture),
+            r,
         )
+        if r is None:
+            return image
+        return degrade(image, r, seed=item.seed ^ zlib.crc32(item.relpath.encode()))
 
     def close(self) -> None:
         self.scene.close()
@@ -66,7 +75,12 @@ def _view(frame, grip_centre: np.ndarray, p) -> View:
     elevation = math.degrees(math.asin(max(-1.0, min(1.0, d[2]))))
     hand = 0.5 * frame.palm + 0.5 * np.mean(list(frame.tips.values()), axis=0)
     lookat = 0.7 * hand + 0.3 * grip_centre + np.asarray(p.lookat_offset)
-    return View(lookat, p.cam_distance, azimuth, elevation)
+    r = p.randomised
+    if r is None:
+        return View(lookat, p.cam_distance, azimuth, elevation)
+    # the hand as large in a wider or narrower view, then nearer or further by the draw
+    distance = p.cam_distance * r.distance_scale * math.tan(math.radians(22.5)) / math.tan(math.radians(r.fov_deg / 2))
+    return View(lookat + np.asarray(r.head_jitter), distance, azimuth, elevation)
 
 
 def _lighting(p) -> Lighting:

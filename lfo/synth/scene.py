@@ -1,5 +1,7 @@
 """The MuJoCo scene of the renderer: the MyoHand right forearm and hand, one object stand-in
-made of primitive slots, a backdrop and a light, rendered offscreen.
+made of primitive slots, a backdrop and a light, rendered offscreen; for a randomised set
+(:class:`lfo.synth.randomise.Randomised`) also up to three coloured lights with shadows, a
+tabletop, background clutter, a sleeve, a textured skin and another field of view.
 
 World frame: the MyoHand model's (z up; the forearm points along -y at about 1.5 m).
 The hand frame (:class:`HandFrame`) is computed from the metacarpal and proximal phalanx
@@ -17,6 +19,7 @@ import numpy as np
 import pinocchio as pin
 
 from grasp_map.grip_pose import HandAxes
+from lfo.synth.randomise import Randomised
 from lfo.synth.textures import NAMES as TEXTURES
 from lfo.synth.textures import texture
 from lfo_base.gl import select_backend
@@ -24,6 +27,9 @@ from lfo_base.mj import import_mujoco, mujoco_warnings_ignored
 from lfo_base.poses import quaternion_wxyz, rotation_z_to
 
 OBJECT_SLOTS = 10
+CLUTTER_SLOTS = 4
+LIGHTS = 3  # the sun, and the extra lights of a randomised set
+DEFAULT_FOV_DEG = 45.0
 SKIN_GROUP = 4
 SHOWN_GROUP = 2
 HIDDEN_GROUP = 5
@@ -61,6 +67,7 @@ _METACARPALS = ("secondmc_r", "thirdmc_r", "fourthmc_r", "fifthmc_r")
 _PROXIMAL = ("2proxph_r", "3proxph_r", "4proxph_r", "5proxph_r")
 _PALM_SKIN = 0.013  # m from the metacarpal bones to the palm surface
 _SHOWN_ROOT = "radius_r"  # the forearm and hand: the radius subtree plus the ulna
+_FOREARM = ("radius_r", "ulna_r")  # the bodies a sleeve covers
 
 
 @dataclass(frozen=True)
@@ -142,9 +149,14 @@ class HandScene:
             contype=0,
             conaffinity=0,
         )
+        _add_randomised_parts(spec, mujoco)
         spec.worldbody.add_light(
             name="lfo_sun", type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, dir=[0, 0, -1], castshadow=False
         )
+        for i in range(1, LIGHTS):
+            spec.worldbody.add_light(
+                name=f"lfo_light{i}", type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, dir=[0, 0, -1], castshadow=False, active=False
+            )
         spec.visual.global_.offwidth = max(size, 64)
         spec.visual.global_.offheight = max(size, 64)
         with mujoco_warnings_ignored():  # myo-sim attaches specs without a prefix
@@ -180,6 +192,15 @@ class HandScene:
         self._back_mocap = int(model.body_mocapid[ident(mujoco.mjtObj.mjOBJ_BODY, "lfo_backdrop")])
         self._back_mat = ident(mujoco.mjtObj.mjOBJ_MATERIAL, "lfo_backdrop")
         self._sun = ident(mujoco.mjtObj.mjOBJ_LIGHT, "lfo_sun")
+        self._lights = [self._sun] + [ident(mujoco.mjtObj.mjOBJ_LIGHT, f"lfo_light{i}") for i in range(1, LIGHTS)]
+        self._forearm = self._skin[np.isin(model.geom_bodyid[self._skin], [ident(mujoco.mjtObj.mjOBJ_BODY, b) for b in _FOREARM])]
+        self._skin_mats = np.unique(model.geom_matid[self._skin])
+        self._skin_mat_tex = model.mat_texid[self._skin_mats].copy()
+        self._table = ident(mujoco.mjtObj.mjOBJ_GEOM, "lfo_table")
+        self._table_mat = ident(mujoco.mjtObj.mjOBJ_MATERIAL, "lfo_table")
+        self._clutter = [ident(mujoco.mjtObj.mjOBJ_GEOM, f"lfo_clutter{i}") for i in range(CLUTTER_SLOTS)]
+        self._clutter_mats = [ident(mujoco.mjtObj.mjOBJ_MATERIAL, f"lfo_clutter{i}") for i in range(CLUTTER_SLOTS)]
+        model.geom_sameframe[[self._table, *self._clutter]] = 0
         self._option = mujoco.MjvOption()
         self._option.geomgroup[:] = 0
         self._option.geomgroup[SKIN_GROUP] = 1
@@ -278,9 +299,13 @@ class HandScene:
         lighting: Lighting,
         skin: tuple[float, float, float],
         backdrop: tuple[tuple[float, float, float], str],
+        randomised: Randomised | None = None,
     ) -> np.ndarray:
-        """(size, size, 3) uint8 image of the current posture and object."""
+        """(size, size, 3) uint8 image of the current posture and object, with the scene draws of
+        ``randomised`` where given (the camera effects are :func:`lfo.synth.degrade.degrade`'s)."""
         mj, m, d = self._mj, self.model, self.data
+        if randomised is not None:
+            skin = tuple(min(1.0, max(0.0, s + j)) for s, j in zip(skin, randomised.skin_jitter, strict=True))
         m.geom_rgba[self._skin] = [*skin, 1.0]
         nail = 0.55 * np.asarray(skin) + 0.45
         m.geom_rgba[self._nails] = [*nail, 1.0]
@@ -299,12 +324,83 @@ class HandScene:
         m.vis.headlight.ambient[:] = np.asarray(lighting.tint) * lighting.ambient
         m.vis.headlight.diffuse[:] = 0.15
         m.vis.headlight.specular[:] = 0.05
+        self._randomise(randomised, view, forward)
         mj.mj_kinematics(m, d)
+        mj.mj_camlight(m, d)  # the lights' world directions: without them no light but the headlight shades
         self._renderer.update_scene(d, camera=cam, scene_option=self._option)
         return self._renderer.render()
 
+    def _randomise(self, r: Randomised | None, view: View, forward: np.ndarray) -> None:
+        """Set (or, with ``r`` None, undo) the scene draws of a randomised image."""
+        m = self.model
+        m.vis.global_.fovy = r.fov_deg if r else DEFAULT_FOV_DEG
+        m.mat_texid[self._skin_mats] = self._skin_mat_tex
+        m.mat_texrepeat[self._back_mat] = [r.backdrop_repeat] * 2 if r else [3, 3]
+        for i, light in enumerate(self._lights):
+            m.light_active[light] = r is None and i == 0 or (r is not None and i < len(r.lights))
+            m.light_castshadow[light] = bool(r and r.shadows and i == 0)
+        self._renderer.scene.flags[self._mj.mjtRndFlag.mjRND_SHADOW] = int(bool(r and r.shadows))
+        m.geom_group[[self._table, *self._clutter]] = HIDDEN_GROUP
+        if r is None:
+            return
+        m.vis.headlight.ambient[:] = r.ambient
+        for light, spec in zip(self._lights, r.lights, strict=False):
+            az, el = math.radians(spec.azimuth_deg), math.radians(spec.elevation_deg)
+            m.light_dir[light] = -np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+            m.light_diffuse[light] = np.asarray(spec.rgb) * spec.diffuse
+        if r.sleeve_rgb is not None:
+            m.geom_rgba[self._forearm] = [*r.sleeve_rgb, 1.0]
+        if r.skin_texture != "plain":
+            m.mat_texid[self._skin_mats, self._mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[r.skin_texture]
+        if r.table_rgb is not None:
+            self._place_table(r)
+        self._place_clutter(r, view, forward)
+
+    def _place_table(self, r: Randomised) -> None:
+        """A level tabletop ``r.table_drop`` below the lowest point of the hand and the object."""
+        m, d = self.model, self.data
+        self._mj.mj_kinematics(m, d)
+        shown = [g for g in self._slots if m.geom_group[g] == SHOWN_GROUP]
+        lowest = min([*(d.geom_xpos[g][2] - m.geom_rbound[g] for g in shown), *(d.site_xpos[s][2] for s in self._tips.values())])
+        m.geom_pos[self._table] = [*d.site_xpos[self._tips["middle"]][:2], lowest - 0.01 - r.table_drop]
+        m.geom_group[self._table] = SHOWN_GROUP
+        m.mat_rgba[self._table_mat] = [*r.table_rgb, 1.0]
+        m.mat_texid[self._table_mat, self._mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[r.table_texture]
+
+    def _place_clutter(self, r: Randomised, view: View, forward: np.ndarray) -> None:
+        """The background things, placed in the camera's frame beyond the look-at point."""
+        m, mj = self.model, self._mj
+        right = np.cross(forward, [0.0, 0.0, 1.0])
+        right /= np.linalg.norm(right) or 1.0
+        up = np.cross(right, forward)
+        for geom, mat, thing in zip(self._clutter, self._clutter_mats, r.clutter, strict=False):
+            beyond, across, high = thing.offset
+            m.geom_type[geom] = getattr(mj.mjtGeom, f"mjGEOM_{thing.kind.upper()}")
+            m.geom_size[geom] = thing.size
+            m.geom_rbound[geom] = float(np.linalg.norm(thing.size)) + 0.01
+            m.geom_pos[geom] = np.asarray(view.lookat) + beyond * forward + across * right + high * up
+            m.geom_group[geom] = SHOWN_GROUP
+            m.mat_rgba[mat] = [*thing.rgb, 1.0]
+            m.mat_texid[mat, mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[thing.texture]
+
     def close(self) -> None:
         self._renderer.close()
+
+
+def _add_randomised_parts(spec, mujoco) -> None:
+    """The tabletop and the clutter slots of a randomised set, hidden until one uses them
+    (world-fixed geoms moved at run time)."""
+    spec.add_material(name="lfo_table", rgba=[0.5, 0.5, 0.5, 1], texrepeat=[8, 8])
+    spec.worldbody.add_geom(
+        name="lfo_table", type=mujoco.mjtGeom.mjGEOM_BOX, size=[1.0, 1.0, 0.005], material="lfo_table",
+        group=HIDDEN_GROUP, contype=0, conaffinity=0,
+    )
+    for i in range(CLUTTER_SLOTS):
+        spec.add_material(name=f"lfo_clutter{i}", rgba=[1, 1, 1, 1], texuniform=True, texrepeat=[4, 4])
+        spec.worldbody.add_geom(
+            name=f"lfo_clutter{i}", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.02, 0.02, 0.02], material=f"lfo_clutter{i}",
+            group=HIDDEN_GROUP, contype=0, conaffinity=0,
+        )
 
 
 def _subtree(body) -> list:

@@ -11,11 +11,15 @@ import math
 import zlib
 from dataclasses import asdict, dataclass, field
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 from lfo_base.errors import InputError, NotFoundError, ValidationError
 from lfo_base.yamlio import load_package_yaml
 
-SET_NAMES = ("ycb", "ycb-mimic", "mimed-train", "mimed-test")
+if TYPE_CHECKING:  # numpy comes with it: ``lfo --help`` builds its parser from this module
+    from lfo.synth.randomise import Randomised
+
+SET_NAMES = ("ycb", "ycb-varied", "ycb-mimic", "mimed-train", "mimed-test")
 BACKDROP_TEXTURES = ("plain", "plain", "noise", "grain")
 # Skin tones (rgb) from light to dark; each image mixes two neighbours.
 SKIN_TONES = ((0.96, 0.80, 0.69), (0.89, 0.68, 0.54), (0.78, 0.57, 0.44), (0.60, 0.42, 0.30), (0.40, 0.27, 0.19))
@@ -31,6 +35,7 @@ class SetSpec:
     exclude_objects: tuple[str, ...] = ()
     exclude_grasps: tuple[str, ...] = ()
     min_grasp_types: int = 1
+    randomise: bool = False  # every image also draws a :class:`Randomised`
 
 
 @dataclass(frozen=True)
@@ -60,18 +65,26 @@ class ImageParams:
     backdrop_rgb: tuple[float, float, float]
     backdrop_texture: str
     skin_rgb: tuple[float, float, float]
+    randomised: Randomised | None = None  # a randomised set's further draws
 
     def flat(self) -> dict[str, float | str | int]:
         """One flat record for the manifest (tuples and dicts spread into named columns)."""
         out: dict[str, float | str | int] = {}
         for key, value in asdict(self).items():
-            if isinstance(value, dict):
-                out.update({f"{key}.{k}": round(v, 6) for k, v in value.items()})
-            elif isinstance(value, (tuple, list)):
-                out.update({f"{key}.{i}": round(v, 6) for i, v in enumerate(value)})
-            else:
-                out[key] = round(value, 6) if isinstance(value, float) else value
+            _spread(key, value, out)
         return out
+
+
+def _spread(key: str, value, out: dict) -> None:
+    """``value`` under ``key`` in ``out``, nested dicts and sequences as ``key.part`` columns."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _spread(f"{key}.{k}", v, out)
+    elif isinstance(value, (tuple, list)):
+        for i, v in enumerate(value):
+            _spread(f"{key}.{i}", v, out)
+    elif value is not None:
+        out[key] = round(value, 6) if isinstance(value, float) else value
 
 
 @dataclass(frozen=True)
@@ -110,6 +123,7 @@ def set_spec(name: str) -> SetSpec:
         exclude_objects=tuple(raw.get("exclude_objects", ())),
         exclude_grasps=tuple(raw.get("exclude_grasps", ())),
         min_grasp_types=int(raw.get("min_grasp_types", 1)),
+        randomise=bool(raw.get("randomise", False)),
     )
 
 
@@ -178,8 +192,11 @@ def _rng(seed: int, *names: str | int):
     return np.random.default_rng([seed, key])
 
 
-def sample_params(spec: SetSpec, obj: str, grasp, hand_map, seed: int, index: int) -> ImageParams:
-    """The random parameters of image ``index`` of (``obj``, ``grasp``) in ``spec``."""
+def sample_params(spec: SetSpec, obj: str, grasp, hand_map, seed: int, index: int, roles: tuple[str, ...] = ()) -> ImageParams:
+    """The random parameters of image ``index`` of (``obj``, ``grasp``) in ``spec``; ``roles``
+    are the object's part roles, which a randomised set recolours."""
+    from lfo.synth.randomise import sample_randomised
+
     rng = _rng(seed, spec.name, obj, grasp.grasp_type, index)
     wrist = {j: float(rng.uniform(lo, hi)) for j, (lo, hi) in grasp.wrist.items()}
     noise = {}
@@ -215,6 +232,9 @@ def sample_params(spec: SetSpec, obj: str, grasp, hand_map, seed: int, index: in
         backdrop_rgb=_hsv(hue, sat, val),
         backdrop_texture=str(rng.choice(BACKDROP_TEXTURES)),
         skin_rgb=tuple(min(1.0, max(0.0, v)) for v in skin),
+        randomised=sample_randomised(_rng(seed, spec.name, obj, grasp.grasp_type, index, "randomised"), roles)
+        if spec.randomise
+        else None,
     )
 
 
@@ -233,6 +253,7 @@ def plan(
     items = []
     for obj, grasp_id in pairs(spec, db, catalog):
         grasp = hand_map[grasp_id]
+        roles = tuple(dict.fromkeys(part.role for part in catalog[obj].drawn_parts))
         order = _rng(seed, spec.name, obj, grasp_id, "split").permutation(per_pair)
         names = list(splits)
         bounds = np.cumsum([splits[n] for n in names]) * per_pair
@@ -249,7 +270,7 @@ def plan(
                     index=index,
                     split=split_of[index],
                     seed=seed,
-                    params=sample_params(spec, obj, grasp, hand_map, seed, index),
+                    params=sample_params(spec, obj, grasp, hand_map, seed, index, roles),
                 )
             )
     return items

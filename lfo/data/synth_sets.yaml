@@ -50,8 +50,8 @@ lighting:
   cool_right: {azimuth: [-150, -60], elevation: [40, 80], diffuse: [0.35, 0.65], ambient: [0.40, 0.55], tint: [[0.65, 0.80], [0.80, 0.92], [0.95, 1.0]]}
 # The domain randomisation of sets with `randomise: true`: what the recognizer must ignore.
 # Probabilities are per image; ranges are uniform [low, high]. Angles deg, lengths m,
-# colour temperatures K (a fit of the black-body colours), blur and noise in pixels
-# and 8-bit levels of a 128 px image (scaled with the size).
+# colour temperatures K (a fit of the black-body colours), blur lengths in pixels of a
+# 128 px image (scaled with the size), noise and exposure levels in 8-bit levels.
 randomisation:
   camera: {fov_deg: [35, 75], roll_deg: [-30, 30], distance_scale: [0.8, 1.35], head_jitter: 0.025}
   lights: {count: [1, 3], azimuth: [0, 360], elevation: [10, 85], diffuse: [0.25, 0.9], kelvin: [2500, 8000],

@@ -58,11 +58,13 @@ def _exposed(image: np.ndarray, level: float) -> np.ndarray:
 def _rolled(picture, roll_deg: float):
     """The picture turned ``roll_deg`` about its centre and enlarged just enough that no corner
     is left empty (the camera rolled, not the picture cut)."""
-    size = picture.size[0]
+    from PIL import Image
+
+    size, bilinear = picture.size[0], Image.Resampling.BILINEAR
     turn = math.radians(roll_deg)
     zoom = abs(math.cos(turn)) + abs(math.sin(turn))
-    big = picture.resize((math.ceil(size * zoom) + 2,) * 2, resample=2)  # a pixel spare each side: no black corners
-    turned = big.rotate(roll_deg, resample=2)  # 2: bilinear
+    big = picture.resize((math.ceil(size * zoom) + 2,) * 2, resample=bilinear)  # a pixel spare: no black corners
+    turned = big.rotate(roll_deg, resample=bilinear)
     left = (turned.size[0] - size) // 2
     return turned.crop((left, left, left + size, left + size))
 

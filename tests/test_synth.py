@@ -194,3 +194,20 @@ def test_cli_synth_and_missing_gl_backend(tmp_path):
     assert len(r.stderr.strip().splitlines()) == 1 and "offscreen OpenGL" in r.stderr and "Traceback" not in r.stderr
     r = run_lfo("synth", "--set", "ycb", "--per-pair", "0", "--out", str(tmp_path / "y"))
     assert r.returncode == 2 and "--per-pair" in r.stderr
+
+
+def test_the_sampled_sun_shades_the_picture(renderer):
+    """The light's direction and strength reach the render (they once did nothing: MuJoCo
+    computes a light's world direction only in mj_camlight)."""
+    from dataclasses import replace
+
+    spec = set_spec("ycb")
+    item = _item("ycb", "chip_can", "large_diameter")
+
+    def shot(**light):
+        return renderer.render(replace(item, params=replace(item.params, **light)), spec).astype(int)
+
+    lit = shot(light_diffuse=0.85)
+    assert np.abs(lit - shot(light_diffuse=0.0)).mean() > 5
+    turned = shot(light_diffuse=0.85, light_azimuth_deg=item.params.light_azimuth_deg + 180.0)
+    assert np.abs(lit - turned).mean() > 2

@@ -65,8 +65,8 @@ def test_colour_temperature_runs_from_warm_to_cool():
 
 def test_a_left_hand_is_the_mirror_image(draws):
     image = np.random.default_rng(0).integers(0, 255, (64, 64, 3), dtype=np.uint8)
-    right = degrade(image, _quiet(draws[0]), seed=1)
-    left = degrade(image, _quiet(draws[0], left=True), seed=1)
+    right = degrade(image, _quiet(draws[0]))
+    left = degrade(image, _quiet(draws[0], left=True))
     assert np.array_equal(right, image)
     assert np.array_equal(left, image[:, ::-1])
 
@@ -74,7 +74,7 @@ def test_a_left_hand_is_the_mirror_image(draws):
 def test_a_rolled_camera_leaves_no_empty_corner(draws):
     grey = np.full((64, 64, 3), 120, dtype=np.uint8)
     grey[:, :32] = 200
-    rolled = degrade(grey, _quiet(draws[0], roll_deg=30.0), seed=1)
+    rolled = degrade(grey, _quiet(draws[0], roll_deg=30.0))
     assert rolled.min() >= 119  # no black wedge where the turned picture would not reach
     assert np.mean(rolled[:, :32] == 200) < 0.95  # and it is turned
 
@@ -82,8 +82,8 @@ def test_a_rolled_camera_leaves_no_empty_corner(draws):
 def test_motion_blur_smears_along_its_direction_only(draws):
     stripes = np.zeros((64, 64, 3), dtype=np.uint8)
     stripes[:, ::4] = 255  # vertical lines
-    along = degrade(stripes, _quiet(draws[0], blur_px=8.0, blur_angle_deg=0.0), seed=1)
-    across = degrade(stripes, _quiet(draws[0], blur_px=8.0, blur_angle_deg=90.0), seed=1)
+    along = degrade(stripes, _quiet(draws[0], blur_px=8.0, blur_angle_deg=0.0))
+    across = degrade(stripes, _quiet(draws[0], blur_px=8.0, blur_angle_deg=90.0))
     assert along.astype(float).std() < 0.5 * stripes.astype(float).std()
     assert np.array_equal(across, stripes)
 
@@ -91,16 +91,17 @@ def test_motion_blur_smears_along_its_direction_only(draws):
 def test_noise_and_jpeg_are_seeded_and_change_the_picture(draws):
     image = np.full((64, 64, 3), 128, dtype=np.uint8)
     noisy = _quiet(draws[0], noise_std=8.0)
-    a, b, c = degrade(image, noisy, seed=3), degrade(image, noisy, seed=3), degrade(image, noisy, seed=4)
+    a, b = degrade(image, replace(noisy, noise_seed=3)), degrade(image, replace(noisy, noise_seed=3))
+    c = degrade(image, replace(noisy, noise_seed=4))
     assert np.array_equal(a, b) and not np.array_equal(a, c)
     assert 7 < a.astype(float).std() < 9
-    compressed = degrade(image, replace(noisy, jpeg_quality=30), seed=3)
+    compressed = degrade(image, replace(noisy, jpeg_quality=30, noise_seed=3))
     assert compressed.astype(float).std() < 0.6 * a.astype(float).std()  # JPEG smooths the grain away
 
 
 def test_auto_exposure_brings_a_dark_picture_up(draws):
     dark = np.full((64, 64, 3), 60, dtype=np.uint8)
-    exposed = degrade(dark, _quiet(draws[0], exposure=200.0), seed=1)
+    exposed = degrade(dark, _quiet(draws[0], exposure=200.0))
     assert exposed.mean() == pytest.approx(3.0 * 60, abs=1)  # up to the largest gain the ranges allow
 
 
@@ -146,3 +147,11 @@ def test_manifest_records_the_draws(tmp_path):
         rows = list(csv.DictReader(f))
     assert {"randomised.fov_deg", "randomised.left", "randomised.lights.0.rgb.2", "randomised.jpeg_quality"} <= set(rows[0])
     assert {r["randomised.left"] for r in rows} == {"True", "False"}
+
+
+def test_an_image_is_the_same_whatever_split_it_falls_in():
+    """The noise is drawn with the rest, so other --splits move an image, not change it."""
+    _, _, default = build_plan("ycb-varied", 5, 0, None)
+    _, _, all_train = build_plan("ycb-varied", 5, 0, "train=1.0")
+    moved = [(a, b) for a, b in zip(default, all_train, strict=True) if a.split != b.split]
+    assert moved and all(a.params == b.params for a, b in moved)

@@ -15,8 +15,8 @@ from lfo.synth.randomise import Randomised, ranges
 REFERENCE_SIZE = 128  # px: blur lengths and noise levels are stated at this size
 
 
-def degrade(image: np.ndarray, r: Randomised, seed: int) -> np.ndarray:
-    """``image`` ((H, W, 3) uint8) as the camera of ``r`` records it; ``seed`` draws the noise."""
+def degrade(image: np.ndarray, r: Randomised) -> np.ndarray:
+    """``image`` ((H, W, 3) uint8) as the camera of ``r`` records it."""
     from PIL import Image, ImageDraw
 
     size = image.shape[0]
@@ -36,7 +36,7 @@ def degrade(image: np.ndarray, r: Randomised, seed: int) -> np.ndarray:
     if r.exposure:
         out = _exposed(out, r.exposure)
     if r.noise_std:
-        out = out + np.random.default_rng(seed).normal(0.0, r.noise_std, out.shape)
+        out = out + np.random.default_rng(r.noise_seed).normal(0.0, r.noise_std, out.shape)
     result = np.clip(out, 0, 255).astype(np.uint8)
     if r.jpeg_quality:
         buffer = io.BytesIO()

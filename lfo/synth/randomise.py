@@ -70,6 +70,7 @@ class Randomised:
     jpeg_quality: int  # 0: no compression
     occluder: tuple[float, ...] | None  # (x0, y0, x1, y1) as image fractions, then rgb
     left: bool  # mirrored: a left hand
+    noise_seed: int  # the sensor noise's own seed, so the image is the same whatever its split
 
 
 @lru_cache(maxsize=1)
@@ -155,4 +156,5 @@ def sample_randomised(rng, roles: tuple[str, ...]) -> Randomised:
         jpeg_quality=int(rng.integers(jpeg["quality"][0], jpeg["quality"][1] + 1)) if rng.random() < jpeg["p"] else 0,
         occluder=occluder,
         left=bool(rng.random() < r["left_hand"]),
+        noise_seed=int(rng.integers(2**32)),  # drawn last: the draws above are as before it
     )

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import zlib
 
 import numpy as np
 
@@ -61,7 +60,7 @@ class GraspRenderer:
         )
         if r is None:
             return image
-        return degrade(image, r, seed=item.seed ^ zlib.crc32(item.relpath.encode()))
+        return degrade(image, r)
 
     def close(self) -> None:
         self.scene.close()

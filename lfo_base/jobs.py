@@ -5,7 +5,8 @@ A worker runs ``init(*initargs)`` once (loading a model, a renderer) and then ma
 what it loads is kept across tasks. Engines:
 
 - ``local`` (the default): one job after another here with one worker, else that many
-  spawned processes (``concurrent.futures``);
+  spawned processes (``concurrent.futures``), each with single-threaded BLAS and OpenMP
+  (see :data:`ONE_THREAD`);
 - ``ray``: that many Ray actors, on a Ray instance started here (no ``address``) or on the
   cluster at ``address`` (``ray start --head`` prints it). Every node needs the same Python
   environment, and the jobs' input files where the jobs name them; results come back to
@@ -23,6 +24,12 @@ from typing import Any
 from lfo_base.errors import InputError
 
 ENGINES = ("local", "ray")
+
+# A worker is one core's worth of work. With its default threads, OpenBLAS in every worker
+# spins on the other cores between calls: two workers teaching on two cores took 1.8 times
+# the CPU of one and ran 1.06 times as fast. A variable the user has set is kept. (Ray sets
+# OMP_NUM_THREADS, which OpenBLAS also reads, to an actor's CPUs.)
+ONE_THREAD = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
 def map_jobs(
@@ -46,11 +53,22 @@ def map_jobs(
         for job in jobs:
             yield fn(job)
     else:
-        from concurrent.futures import ProcessPoolExecutor
-        from multiprocessing import get_context
+        yield from _on_processes(fn, jobs, workers, init, initargs)
 
+
+def _on_processes(fn, jobs: list, workers: int, init, initargs) -> Iterator[Any]:
+    import os
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    unset = [name for name in ONE_THREAD if name not in os.environ]
+    os.environ.update({name: ONE_THREAD[name] for name in unset})  # spawned workers start with this environment
+    try:
         with ProcessPoolExecutor(workers, mp_context=get_context("spawn"), initializer=init, initargs=initargs) as pool:
             yield from pool.map(fn, jobs)
+    finally:
+        for name in unset:
+            os.environ.pop(name, None)
 
 
 def check_engine(engine: str, address: str | None) -> None:

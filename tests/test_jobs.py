@@ -1,6 +1,7 @@
 """Jobs on local processes and on Ray: the same outputs, resume and summary, whoever runs them."""
 
 import json
+import os
 import secrets
 import socket
 import subprocess
@@ -37,6 +38,22 @@ def test_local_jobs_keep_their_order_and_their_workers_state():
     assert list(map_jobs(_square, range(7))) == [x * x for x in range(7)]
     assert list(map_jobs(_square, range(7), workers=2)) == [x * x for x in range(7)]
     assert list(map_jobs(_shifted, [1, 2, 3], workers=2, init=_set_offset, initargs=(10,))) == [11, 12, 13]
+
+
+def _thread_variables(_):
+    import os
+
+    return {name: os.environ.get(name) for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+
+
+def test_local_workers_run_single_threaded_blas_and_the_callers_environment_is_kept(monkeypatch):
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    monkeypatch.delenv("MKL_NUM_THREADS", raising=False)
+    monkeypatch.setenv("OMP_NUM_THREADS", "3")  # the user's own setting wins
+    seen = list(map_jobs(_thread_variables, range(2), workers=2))
+    assert seen == [{"OMP_NUM_THREADS": "3", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}] * 2
+    assert "OPENBLAS_NUM_THREADS" not in os.environ and "MKL_NUM_THREADS" not in os.environ
+    assert os.environ["OMP_NUM_THREADS"] == "3"
 
 
 def test_engines_and_addresses_are_checked_before_any_work():

@@ -8,6 +8,12 @@ import sys
 
 from lfo import __version__
 
+# NumPy's OpenBLAS spins its idle threads on every core after a large product (the
+# recognizer's out-of-distribution score is one), which made a batch of demonstrations 12 %
+# slower on one core and starved a second worker; nothing lfo does with NumPy gains from them.
+# Set before NumPy loads; a user's own setting is kept. (torch keeps its own threads.)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 
 class Parser(argparse.ArgumentParser):
     """argparse with one-line errors: the problem and where to read more, not the whole usage."""

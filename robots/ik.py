@@ -156,6 +156,11 @@ class PinocchioIK:
     first_iterations: int = 15
     restart_iterations: int = 12
     stall: int = 3  # rejected steps in a row that end an attempt
+    # An attempt that ends within this pose error (log6 norm) goes on as a patient descent of
+    # up to ``polish_iterations`` before any restart: near a singular arm LM needs many small
+    # steps (most misses of the 10,000 benchmark targets ended 0.03-1 mm short there).
+    polish_below: float = 0.001
+    polish_iterations: int = 60
     data: object = field(init=False, repr=False)
 
     def __post_init__(self):
@@ -182,8 +187,9 @@ class PinocchioIK:
     def _error(self, q: np.ndarray, target) -> np.ndarray:
         return self._jacobian_error(q, target)[1]
 
-    def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float | None):
+    def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float | None, stall: int | None = None):
         tol2 = tolerance * tolerance
+        stall = self.stall if stall is None else stall
         jac, err = self._jacobian_error(q, target)
         cost = float(err.dot(err))
         damping = 1e-4
@@ -214,7 +220,7 @@ class PinocchioIK:
             else:
                 damping = min(damping * 10.0, 1e2)
                 rejected += 1
-                if rejected >= self.stall:  # stuck (typically pressed against a limit): restart sooner
+                if rejected >= stall:  # stuck (typically pressed against a limit): restart sooner
                     return q, err, it + 1, False
         return q, err, iterations, cost <= tol2
 
@@ -229,6 +235,9 @@ class PinocchioIK:
         while True:
             q, err, its, ok = self._attempt(q, target, tolerance, iterations, deadline)
             total += its
+            if not ok and err @ err < self.polish_below**2:
+                q, err, its, ok = self._attempt(q, target, tolerance, self.polish_iterations, deadline, stall=self.polish_iterations)
+                total += its
             ok = best.offer(q, err, ok)
             if ok or restarts >= max_restarts or (deadline is not None and time.perf_counter() > deadline):
                 break

@@ -166,6 +166,33 @@ def test_singular_and_limit_configurations_are_solved_or_reported(name):
             np.testing.assert_allclose(robot.fk(r.q).translation, target.translation, atol=1e-5)
 
 
+@pytest.mark.parametrize(
+    "arm",
+    [  # benchmark targets (benchmarks/ik.py, seed 0) whose attempts end 0.03-0.4 mm short, near singular arms
+        [0.398342, 0.065878, 0.655512, -0.437114, 0.024365, 1.411887, -1.410564],
+        [-1.334373, 1.746158, 0.454647, -0.412992, 1.108231, 0.32717, -0.053914],
+        [1.781096, 0.51652, -1.714432, -0.427088, 0.230336, 2.427091, 0.4378],
+    ],
+)
+def test_near_misses_are_polished_instead_of_restarted(arm):
+    from robots.ik import _solver
+
+    robot = load_robot("panda")
+    q = robot.home.copy()
+    q[robot.arm_q] = arm
+    target = robot.fk(q)
+    solver = _solver(robot, robot.frame_id(None), "pinocchio")
+    polish_below = solver.polish_below
+    try:
+        solver.polish_below = 0.0  # without the patient descent, three attempts end short of the target
+        assert not solve(robot, target, max_restarts=2, rng=0).converged
+    finally:
+        solver.polish_below = polish_below
+    r = solve(robot, target, max_restarts=2, rng=0)
+    assert r.converged and r.restarts <= 2
+    assert np.linalg.norm(pin.log6(robot.fk(r.q).actInv(target)).vector) <= 1e-5
+
+
 @pytest.mark.parametrize("name", ["panda", "ur5_allegro"])
 def test_targets_beyond_the_reach_fail_cleanly(name):
     robot = load_robot(name)

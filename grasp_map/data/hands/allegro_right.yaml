@@ -131,15 +131,18 @@ grasps:
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three spread fingers where a human spreads four"
   power_sphere:
-    contact: palm
-    object_offset: [0.05, 0, 0]
+    # Fingertips and thumb enclose the object short of the palm: against the palm (the human
+    # power sphere) the fingers, 15 cm long, reach the table beyond a fruit before they wrap it
+    # (check-map with palm contact from above: apple, peach and pear closed without touching).
+    # Curled further than sphere_4_finger (and its thumb swung in further), so it squeezes harder.
+    contact: pads
     fingers: [thumb, index, middle, ring]
-    aperture: [0.05, 0.10]
+    aperture: [0.04, 0.10]
     grasp: {joint_0.0: 0.2, joint_1.0: 0.9, joint_2.0: 1.0, joint_3.0: 0.8, joint_5.0: 0.9, joint_6.0: 1.0, joint_7.0: 0.8,
-            joint_8.0: -0.2, joint_9.0: 0.9, joint_10.0: 1.0, joint_11.0: 0.8, joint_12.0: 1.35, joint_13.0: 0.5, joint_14.0: 0.8, joint_15.0: 0.8}
-    grasp_wide: {joint_1.0: 0.5, joint_2.0: 0.7, joint_5.0: 0.5, joint_6.0: 0.7, joint_9.0: 0.5, joint_10.0: 0.7, joint_13.0: 0.3}
+            joint_8.0: -0.2, joint_9.0: 0.9, joint_10.0: 1.0, joint_11.0: 0.8, joint_12.0: 1.3, joint_13.0: 0.3, joint_14.0: 0.6, joint_15.0: 1.2}
+    grasp_wide: {joint_1.0: 0.45, joint_2.0: 0.6, joint_5.0: 0.45, joint_6.0: 0.6, joint_9.0: 0.45, joint_10.0: 0.6, joint_13.0: 0.3}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
-    approximated: "three fingers around the sphere where a human uses four"
+    approximated: "three fingertips and the thumb enclose the sphere short of the palm, where a human wraps four fingers and the palm around it"
   precision_sphere:
     contact: pads
     fingers: [thumb, index, middle, ring]

@@ -25,7 +25,9 @@ from lfo_base.poses import rotation_about
 
 LIFT = 0.10  # m, along the detach direction
 BACK_OFF = (0.0, 0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips
-PROBE_RESTARTS = 2  # IK restarts for a look at the open hand at a pinch's grasp pose (unreached: no pruning)
+RAISE = (0.005, 0.01, 0.015, 0.02, 0.025, 0.03)  # m: how far a side wrap may slide up a standing object
+TOP_MARGIN = 0.005  # m: a raised wrap keeps the palm centre this far below the object's top
+PROBE_RESTARTS = 2  # IK restarts for a look at the open hand at a grasp pose (unreached: no pruning)
 PHYSICS_TRIES = 4  # candidates simulated at most before a plan gives up
 STAGES = ("in physics", "closing the hand", "opening the hand", "moving to")  # a rejection's stage: the first got furthest
 RETREAT = 0.10  # m, along the depart direction
@@ -248,14 +250,16 @@ def plan_skill(
             break
         plan.candidates_tried += 1
         hand_closed = plan.hand_closed
-        # A pinch may hold the object nearer the fingertips where the hand or the fingertips would
-        # touch, at least as far back as the open hand at the grasp reaches into the table.
-        backs = _pinch_backs(robot, world, candidate, hand_open, backend) if grasp.contact == "pads" else [0.0]
-        if isinstance(backs, Stop):
-            plan.rejected.append(_rejection(candidate.rank, candidate.label, backs))
+        # Where the open hand at the grasp reaches into the table, a pinch may hold the object
+        # nearer the fingertips and a wrap around a standing object may slide up it.
+        if grasp.contact == "pads":
+            trials = _pinch_backs(robot, world, candidate, hand_open, backend)
+        else:
+            trials = _wrap_raises(robot, world, candidate, hand_open, backend, frame, grasp, obj)
+        if isinstance(trials, Stop):
+            plan.rejected.append(_rejection(candidate.rank, candidate.label, trials))
             continue
-        for back in backs:
-            trial = _backed_off(candidate, back)
+        for trial in trials:
             steps = [_grasp_step(trial)] + manipulation(goals, trial, scene.pose.translation, destination, base)
             failure, where = _execute(robot, world, candidate.rank, steps, hand_open, hand_closed, backend)
             if failure is None:
@@ -292,30 +296,61 @@ def furthest_reason(rejected: list[dict]) -> str:
     return max(rejected, key=progress)["reason"]  # max keeps the first of equals: the best-ranked
 
 
-def _pinch_backs(robot, world: SkillWorld, candidate: GraspCandidate, hand_open, backend) -> list[float] | Stop:
-    """The back-offs of :data:`BACK_OFF` worth trying for a pinch: those that lift the open hand
-    out of the table where, at the grasp pose itself, it reaches into it (a necessary condition,
-    whatever the arm's posture: the hand's pose and posture are the same); a :class:`Stop` when
-    none does."""
+def _hand_in_table(robot, world: SkillWorld, candidate: GraspCandidate, hand_open, backend):
+    """(how far the open hand at the candidate's grasp pose reaches into the table in m, the
+    configuration, the links and obstacles that overlap there), or None where the probe's IK
+    does not reach the pose (the motions then find out why). The depth does not depend on the
+    arm's posture: the hand's pose and posture are the same."""
     from robots.ik import solve
 
     home = robot.with_hand(robot.home, hand_open)
     reached = solve(robot, candidate.pose, seed_q=home, backend=backend, max_restarts=PROBE_RESTARTS, rng=candidate.rank)
     if not reached.converged:
-        return list(BACK_OFF)  # the motions find out why
+        return None
     in_table = [c for c in world.free(reached.q).below(0.0) if TABLE in (c.first, c.second)]
     hand = set(world.contact_links)
     depth = max((-c.distance for c in in_table if {c.first, c.second} & hand), default=0.0)
+    return depth, reached.q, tuple(sorted({name for c in in_table for name in (c.first, c.second)}))
+
+
+def _pinch_backs(robot, world: SkillWorld, candidate: GraspCandidate, hand_open, backend) -> list[GraspCandidate] | Stop:
+    """The candidate backed off by those of :data:`BACK_OFF` that lift the open hand out of the
+    table where, at the grasp pose itself, it reaches into it; a :class:`Stop` when none does."""
+    probe = _hand_in_table(robot, world, candidate, hand_open, backend)
+    if probe is None:
+        return [_backed_off(candidate, b) for b in BACK_OFF]
+    depth, q, links = probe
     rise = max(float(-candidate.approach[2]), 1e-9)  # m up per m backed off
     backs = [b for b in BACK_OFF if b * rise >= depth]
     if backs:
-        return backs
-    links = tuple(sorted({name for c in in_table for name in (c.first, c.second)}))
+        return [_backed_off(candidate, b) for b in backs]
     message = (
         f"the open hand at the grasp reaches {depth * 1e3:.1f} mm into the table, "
         f"further than a pinch backs off ({BACK_OFF[-1] * 1e3:.0f} mm)"
     )
-    return Stop(message, reached.q, links)
+    return Stop(message, q, links)
+
+
+def _wrap_raises(
+    robot, world: SkillWorld, candidate: GraspCandidate, hand_open, backend, frame, grasp, obj
+) -> list[GraspCandidate]:
+    """A palm grasp from the side, its grip axis upright (a wrap around a standing object): where
+    the open hand at the grasp reaches into the table (a wide hand's lowest finger, around a
+    short object), the wrap slid up the object by the first of :data:`RAISE` that lifts it out,
+    the palm centre still :data:`TOP_MARGIN` below the object's top; else the candidate as it is."""
+    from grasp_map.strategy import hand_grip_axes
+
+    across = candidate.pose.rotation @ hand_grip_axes(frame.axes(), grasp)[0]
+    upright = world.scene.pose.rotation[:, 2]
+    if abs(float(across @ UP)) < 0.9 or float(upright @ UP) < 0.99:
+        return [candidate]
+    probe = _hand_in_table(robot, world, candidate, hand_open, backend)
+    if probe is None or probe[0] == 0.0:
+        return [candidate]
+    top = float(world.scene.pose.translation[2]) + float(obj.size[2])  # the stand-in stands on its frame's origin
+    palm = float((candidate.pose * np.asarray(frame.palm, dtype=float))[2])
+    raise_by = next((r for r in RAISE if r >= probe[0] and palm + r <= top - TOP_MARGIN), None)
+    return [candidate] if raise_by is None else [_raised(candidate, raise_by)]
 
 
 def _rejection(rank: int, label: str, stop: Stop) -> dict:
@@ -349,6 +384,17 @@ def _simulate(robot, hand_map, obj, scene, steps: list[PlannedStep], hand_closed
 def _grasp_step(candidate: GraspCandidate) -> PlannedStep:
     waypoints = [Waypoint("pre-grasp", candidate.pregrasp, "open"), Waypoint("grasp", candidate.pose, "closed")]
     return PlannedStep(Skill.GRASP, {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, waypoints)
+
+
+def _raised(candidate: GraspCandidate, height: float) -> GraspCandidate:
+    """The candidate with the hand ``height`` m higher (grasp and pre-grasp)."""
+    lift = height * UP
+    return replace(
+        candidate,
+        grip=f"{candidate.grip} raised {round(height * 1e3, 1):g} mm",
+        pose=pin.SE3(candidate.pose.rotation, candidate.pose.translation + lift),
+        pregrasp=pin.SE3(candidate.pregrasp.rotation, candidate.pregrasp.translation + lift),
+    )
 
 
 def _backed_off(candidate: GraspCandidate, distance: float) -> GraspCandidate:

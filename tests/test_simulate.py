@@ -127,13 +127,13 @@ def test_a_place_ends_at_the_destination(teacher):
 
 
 def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):
-    """The Allegro's power disk from above closes its fingers beyond the 28 mm gelatin box, on the
-    table: only physics sees it."""
-    record = teacher.teach(None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="power_disk").record
+    """The Allegro's precision sphere on the 28 mm gelatin box's top closes its fingertips beside
+    it: only physics sees it."""
+    record = teacher.teach(None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="precision_sphere").record
     assert not record.feasible
     assert all(c.reason == "in physics, GRASP: the hand closed without touching the object" for c in record.rejected_candidates[:4])
     kinematic = teacher.teach(
-        None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="power_disk", physics=False
+        None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="precision_sphere", physics=False
     ).record
     assert kinematic.feasible and kinematic.verification.physics is None
 
@@ -172,7 +172,7 @@ def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
     assert run_lfo("simulate", str(path), "--scene", str(same)).returncode == 0
     r = run_lfo("simulate", str(path), "--scene", str(moved))
     assert r.returncode == 6 and "FAILED: GRASP: the hand closed without touching the object" in r.stdout, r.stdout
-    failed = teacher.teach(None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="power_disk").record
+    failed = teacher.teach(None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="precision_sphere").record
     path = save_record(failed, tmp_path / "failed.yaml")
     r = run_lfo("simulate", str(path))
     assert r.returncode == 6 and "FAILED: the record has no trajectory to execute" in r.stdout

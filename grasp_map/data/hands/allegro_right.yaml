@@ -121,15 +121,17 @@ grasps:
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "fingertips oppose the thumb where a human uses the finger pads; the ring finger curled away"
   power_disk:
-    contact: palm
-    object_offset: [0.05, 0, 0]
+    # Like the power sphere: the fingertips and thumb close on the object's rim short of the
+    # palm. Against the palm from above the fingers curl past a 28 mm box to the table
+    # (check-map: the gelatin box closed without touching); this way it lifts.
+    contact: pads
     fingers: [thumb, index, middle, ring]
     aperture: [0.05, 0.12]
     grasp: {joint_0.0: 0.3, joint_1.0: 0.8, joint_2.0: 0.9, joint_3.0: 0.6, joint_5.0: 0.8, joint_6.0: 0.9, joint_7.0: 0.6,
             joint_8.0: -0.3, joint_9.0: 0.8, joint_10.0: 0.9, joint_11.0: 0.6, joint_12.0: 1.1, joint_13.0: 0.2, joint_14.0: 0.6, joint_15.0: 0.6}
     grasp_wide: {joint_1.0: 0.4, joint_2.0: 0.6, joint_5.0: 0.4, joint_6.0: 0.6, joint_9.0: 0.4, joint_10.0: 0.6, joint_13.0: 0.0}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
-    approximated: "three spread fingers where a human spreads four"
+    approximated: "three spread fingertips and the thumb close on the rim short of the palm, where a human spreads four fingers with the palm on the disk"
   power_sphere:
     # Fingertips and thumb enclose the object short of the palm: against the palm (the human
     # power sphere) the fingers, 15 cm long, reach the table beyond a fruit before they wrap it

@@ -127,13 +127,14 @@ def test_a_place_ends_at_the_destination(teacher):
 
 
 def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):
-    """The Allegro's precision sphere on the 28 mm gelatin box's top closes its fingertips beside
-    it: only physics sees it."""
-    record = teacher.teach(None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="precision_sphere").record
+    """The Allegro's extension grasp of the plate's rim: its motions are clear, but its fingers
+    close without touching the 24 mm plate lying on the table: only physics sees it."""
+    record = teacher.teach(None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type").record
     assert not record.feasible
-    assert all(c.reason == "in physics, GRASP: the hand closed without touching the object" for c in record.rejected_candidates[:4])
+    physics = [c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")]
+    assert len(physics) >= 2 and set(physics) == {"in physics, GRASP: the hand closed without touching the object"}
     kinematic = teacher.teach(
-        None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="precision_sphere", physics=False
+        None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type", physics=False
     ).record
     assert kinematic.feasible and kinematic.verification.physics is None
 
@@ -172,7 +173,7 @@ def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
     assert run_lfo("simulate", str(path), "--scene", str(same)).returncode == 0
     r = run_lfo("simulate", str(path), "--scene", str(moved))
     assert r.returncode == 6 and "FAILED: GRASP: the hand closed without touching the object" in r.stdout, r.stdout
-    failed = teacher.teach(None, "Pick up the gelatin box", "ur5_allegro", default_scene(), grasp_type="precision_sphere").record
+    failed = teacher.teach(None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type").record
     path = save_record(failed, tmp_path / "failed.yaml")
     r = run_lfo("simulate", str(path))
     assert r.returncode == 6 and "FAILED: the record has no trajectory to execute" in r.stdout

@@ -336,13 +336,15 @@ TURNED_OBJECTS = ("cracker_box", "banana", "mug", "chip_can", "apple", "plate", 
 
 
 def _gap(grasp: pin.SE3, candidate: pin.SE3) -> float:
-    """How far a grasp is from a candidate, up to the planner's backing off along the approach
-    (pinches may hold the object up to 2 cm nearer the fingertips)."""
-    from lfo.skill.plan import BACK_OFF
+    """How far a grasp is from a candidate (both in the upright object's frame), up to the
+    planner's backing off along the approach (pinches may hold the object up to 2 cm nearer the
+    fingertips) and its sliding a wrap up a standing object (up to 3 cm)."""
+    from lfo.skill.plan import BACK_OFF, RAISE
 
     offset = candidate.rotation.T @ (grasp.translation - candidate.translation)  # in the hand frame
-    back = [np.linalg.norm(offset - np.asarray(axis) * -d) for d in BACK_OFF for axis in ((0, 0, 1), (1, 0, 0))]
-    return rotation_distance(grasp, candidate) + min(back)
+    shifts = [np.asarray(axis) * -d for d in BACK_OFF for axis in ((0, 0, 1), (1, 0, 0))]
+    shifts += [candidate.rotation.T @ np.array([0.0, 0.0, r]) for r in RAISE]
+    return rotation_distance(grasp, candidate) + min(np.linalg.norm(offset - s) for s in shifts)
 
 
 def _object_frame_grasps(obj, grasp, frame, base: pin.SE3) -> list[pin.SE3]:

@@ -146,11 +146,13 @@ grasps:
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "three fingertips and the thumb enclose the sphere short of the palm, where a human wraps four fingers and the palm around it"
   precision_sphere:
+    # Closed as far as sphere_4_finger: the fingers are commanded past contact, and less curled
+    # they stopped short of the 28 mm gelatin box (check-map: closed without touching).
     contact: pads
     fingers: [thumb, index, middle, ring]
     aperture: [0.04, 0.10]
-    grasp: {joint_0.0: 0.25, joint_1.0: 0.6, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.6, joint_6.0: 0.7, joint_7.0: 0.7,
-            joint_8.0: -0.25, joint_9.0: 0.6, joint_10.0: 0.7, joint_11.0: 0.7, joint_12.0: 1.23, joint_13.0: 0.1, joint_14.0: 0.53, joint_15.0: 1.2}
+    grasp: {joint_0.0: 0.25, joint_1.0: 0.75, joint_2.0: 0.9, joint_3.0: 0.7, joint_5.0: 0.75, joint_6.0: 0.9, joint_7.0: 0.7,
+            joint_8.0: -0.25, joint_9.0: 0.75, joint_10.0: 0.9, joint_11.0: 0.7, joint_12.0: 1.23, joint_13.0: 0.1, joint_14.0: 0.53, joint_15.0: 1.2}
     grasp_wide: {joint_1.0: 0.3, joint_2.0: 0.5, joint_5.0: 0.3, joint_6.0: 0.5, joint_9.0: 0.3, joint_10.0: 0.5, joint_13.0: 0.2}
     efforts: {joint_1.0: 0.7, joint_2.0: 0.7, joint_3.0: 0.7, joint_5.0: 0.7, joint_6.0: 0.7, joint_7.0: 0.7, joint_9.0: 0.7, joint_10.0: 0.7, joint_11.0: 0.7, joint_13.0: 0.7, joint_14.0: 0.7, joint_15.0: 0.7}
     approximated: "four pads where a human uses five"

@@ -26,9 +26,9 @@ from lfo_base.errors import InputError
 ENGINES = ("local", "ray")
 
 # A worker is one core's worth of work. With its default threads, OpenBLAS in every worker
-# spins on the other cores between calls: two workers teaching on two cores took 1.8 times
-# the CPU of one and ran 1.06 times as fast. A variable the user has set is kept. (Ray sets
-# OMP_NUM_THREADS, which OpenBLAS also reads, to an actor's CPUs.)
+# spins on the other cores between calls: two workers teaching 100 demonstrations on two
+# cores ran 1.06 times as fast as one, with one thread each 1.6 times. A variable the user
+# has set is kept. (Ray sets OMP_NUM_THREADS, which OpenBLAS also reads, to an actor's CPUs.)
 ONE_THREAD = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 

@@ -16,6 +16,7 @@ from functools import partial
 import numpy as np
 import pinocchio as pin
 
+from grasp_map.grip_pose import hand_grip_axes
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
 from lfo.skill.paths import Stop, colliding_links, follow, joints_between, path_clearance, poses_between
 from lfo.skill.record import Skill
@@ -338,8 +339,6 @@ def _wrap_raises(
     the open hand at the grasp reaches into the table (a wide hand's lowest finger, around a
     short object), the wrap slid up the object by the first of :data:`RAISE` that lifts it out,
     the palm centre still :data:`TOP_MARGIN` below the object's top; else the candidate as it is."""
-    from grasp_map.strategy import hand_grip_axes
-
     across = candidate.pose.rotation @ hand_grip_axes(frame.axes(), grasp)[0]
     upright = world.scene.pose.rotation[:, 2]
     if abs(float(across @ UP)) < 0.9 or float(upright @ UP) < 0.99:

@@ -19,6 +19,7 @@ executed with.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -173,6 +174,35 @@ class CollisionWorld:
         if a is None or b is None:
             return None
         return min(a, b) * len(self._owners) + max(a, b)
+
+
+_WORLDS: OrderedDict[tuple, CollisionWorld] = OrderedDict()
+WORLDS_KEPT = 16  # compiled worlds kept for reuse, the least recently used dropped first
+
+
+def collision_world(robot, obstacles: Iterable[Obstacle] = (), *, margin: float = MARGIN) -> CollisionWorld:
+    """A :class:`CollisionWorld` of ``robot`` among ``obstacles``, the same one again while the
+    same robot (by content) and obstacles (shapes, and the static ones' poses) come back: a
+    batch plans one scene many times, and compiling a world costs about 5 ms. Its movable
+    obstacles are put where ``obstacles`` say; a caller moves them before each check anyway."""
+    obstacles = list(obstacles)
+    key = (robot.digest, margin, tuple(_obstacle_key(o) for o in obstacles))
+    world = _WORLDS.get(key)
+    if world is None:
+        world = _WORLDS[key] = CollisionWorld(robot, obstacles, margin=margin)
+        if len(_WORLDS) > WORLDS_KEPT:
+            _WORLDS.popitem(last=False)
+    else:
+        _WORLDS.move_to_end(key)
+        for o in obstacles:
+            if o.movable:
+                world.move(o.name, o.pose)
+    return world
+
+
+def _obstacle_key(o: Obstacle) -> tuple:
+    shapes = tuple((p.kind, tuple(p.size), p.pose.homogeneous.tobytes()) for p in o.primitives)
+    return (o.name, o.movable, None if o.movable else o.pose.homogeneous.tobytes(), shapes)
 
 
 def _add_obstacle(spec, obstacle: Obstacle, margin: float, mujoco) -> None:

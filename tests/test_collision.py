@@ -58,6 +58,21 @@ def test_a_movable_obstacle_follows_where_it_is_put():
     assert {"ball", "panda_leftfinger", "panda_rightfinger"} <= {name for c in hits for name in (c.first, c.second)}
 
 
+def test_a_compiled_world_is_reused_for_the_same_robot_and_shapes_with_its_movables_put_back():
+    from robots.collision import collision_world
+
+    robot = load_robot("panda")
+    ball = Obstacle("ball", (Primitive("sphere", (0.05,), make_pose()),), make_pose(translation=[2.0, 0, 0]), movable=True)
+    world = collision_world(robot, [_table(), ball])
+    world.move("ball", robot.fk(robot.home))  # a plan left the ball between the fingers
+    again = collision_world(robot, [_table(), ball])
+    assert again is world and not again.check(robot.home).contacts  # put back 2 m away, where the caller says
+    assert collision_world(robot, [_table(height=0.1), ball]) is not world  # a static obstacle elsewhere: another world
+    bigger = Obstacle("ball", (Primitive("sphere", (0.06,), make_pose()),), ball.pose, movable=True)
+    assert collision_world(robot, [_table(), bigger]) is not world
+    assert collision_world(load_robot("ur5_allegro"), [_table(), ball]) is not world
+
+
 def test_ik_goes_on_past_refused_solutions_and_says_when_all_were_refused():
     robot = load_robot("ur5_allegro")
     world = CollisionWorld(robot)

@@ -20,7 +20,7 @@ from grasp_map.grip_pose import hand_grip_axes
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
 from lfo.skill.paths import Stop, colliding_links, follow, joints_between, path_clearance, poses_between
 from lfo.skill.record import Skill
-from lfo.skill.world import TABLE, SkillWorld
+from lfo.skill.world import TABLE, SkillWorld, object_primitives
 from lfo_base.errors import InputError
 from lfo_base.poses import rotation_about
 
@@ -346,7 +346,7 @@ def _wrap_raises(
     probe = _hand_in_table(robot, world, candidate, hand_open, backend)
     if probe is None or probe[0] == 0.0:
         return [candidate]
-    top = float(world.scene.pose.translation[2]) + float(obj.size[2])  # the stand-in stands on its frame's origin
+    top = float(world.scene.pose.translation[2]) + max(p.top() for p in object_primitives(obj))
     palm = float((candidate.pose * np.asarray(frame.palm, dtype=float))[2])
     raise_by = next((r for r in RAISE if r >= probe[0] and palm + r <= top - TOP_MARGIN), None)
     return [candidate] if raise_by is None else [_raised(candidate, raise_by)]

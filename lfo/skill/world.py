@@ -14,7 +14,7 @@ import numpy as np
 import pinocchio as pin
 
 from lfo_base.poses import make_pose
-from robots.collision import Clearance, CollisionWorld, Obstacle, Primitive
+from robots.collision import Clearance, Obstacle, Primitive, collision_world
 
 TABLE_HALF = (0.5, 0.6, 0.02)  # m: half sizes of the table box
 TABLE, OBJECT = "table", "object"
@@ -50,7 +50,7 @@ class SkillWorld:
     def __init__(self, robot, hand_map, obj, scene):
         self.robot, self.scene = robot, scene
         obstacle = Obstacle(OBJECT, object_primitives(obj), scene.pose, movable=True)
-        self.world = CollisionWorld(robot, [table_obstacle(scene), obstacle, *scene_obstacles(scene)])
+        self.world = collision_world(robot, [table_obstacle(scene), obstacle, *scene_obstacles(scene)])
         links = set(self.world.links)
         self.contact_links = sorted(set(hand_map.contact_links) & links) or _moved_by_hand(robot, links, robot.spec.hand_joints)
         self._holding = [(link, OBJECT) for link in self.contact_links]

@@ -135,7 +135,8 @@ grasps:
   power_sphere:
     # Fingertips and thumb enclose the object short of the palm: against the palm (the human
     # power sphere) the fingers, 15 cm long, reach the table beyond a fruit before they wrap it
-    # (check-map with palm contact from above: apple, peach and pear closed without touching).
+    # (check-map with palm contact from above: the apple closed without touching, the peach met
+    # the open thumb's tip on the table, the pear the palm on the way down; none lifted).
     # Curled further than sphere_4_finger (and its thumb swung in further), so it squeezes harder.
     contact: pads
     fingers: [thumb, index, middle, ring]

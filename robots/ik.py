@@ -158,7 +158,7 @@ class PinocchioIK:
     stall: int = 3  # rejected steps in a row that end an attempt
     # An attempt that ends within this pose error (log6 norm) goes on as a patient descent of
     # up to ``polish_iterations`` before any restart: near a singular arm LM needs many small
-    # steps (most misses of the 10,000 benchmark targets ended 0.03-1 mm short there).
+    # steps (14 of the 20 misses of the 10,000 Panda benchmark targets ended 0.1-1 mm short).
     polish_below: float = 0.001
     polish_iterations: int = 60
     data: object = field(init=False, repr=False)

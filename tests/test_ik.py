@@ -168,7 +168,7 @@ def test_singular_and_limit_configurations_are_solved_or_reported(name):
 
 @pytest.mark.parametrize(
     "arm",
-    [  # benchmark targets (benchmarks/ik.py, seed 0) whose attempts end 0.03-0.4 mm short, near singular arms
+    [  # benchmark targets (benchmarks/ik.py, seed 0) whose attempts end 0.03-0.5 mm short, near singular arms
         [0.398342, 0.065878, 0.655512, -0.437114, 0.024365, 1.411887, -1.410564],
         [-1.334373, 1.746158, 0.454647, -0.412992, 1.108231, 0.32717, -0.053914],
         [1.781096, 0.51652, -1.714432, -0.427088, 0.230336, 2.427091, 0.4378],

@@ -274,6 +274,26 @@ def test_cli_teach_batch_survives_a_corrupt_image_and_resumes(tmp_path, image):
     assert [i.get("skipped", False) for i in again["items"]] == [True, False, True, False, True]
 
 
+def test_a_batch_of_images_is_seen_in_one_pass_as_each_alone(teacher, tmp_path):
+    from lfo.skill.teach import Seen
+    from lfo_base.errors import NotFoundError
+
+    rng = np.random.default_rng(1)
+    paths = []
+    for i in range(3):
+        paths.append(str(tmp_path / f"{i}.png"))
+        Image.fromarray(rng.integers(0, 255, (64, 64, 3), dtype=np.uint8)).save(paths[-1])
+    seen = teacher.see([paths[0], str(tmp_path / "gone.png"), paths[1], paths[2]])
+    assert isinstance(seen[1], NotFoundError) and "gone.png" in str(seen[1])  # a bad file fails alone
+    for path, together in zip(paths, [seen[0], seen[2], seen[3]], strict=True):
+        (alone,) = teacher.see([path])
+        assert isinstance(together, Seen) and together.seconds > 0
+        np.testing.assert_allclose(together.p, alone.p, atol=1e-6)
+        assert together.hand == alone.hand and together.check == pytest.approx(alone.check)
+    record = teacher.teach(paths[0], "Pick up the apple", "panda", default_scene(), seen=seen[0]).record
+    assert record.recognition.p_image == teacher.teach(paths[0], "Pick up the apple", "panda", default_scene()).record.recognition.p_image
+
+
 def test_cli_teach_batch_where_every_row_fails_exits_2(tmp_path):
     manifest = tmp_path / "demos.csv"
     manifest.write_text(f"image,instruction\n{tmp_path / 'gone.png'},Pick up the apple\n{tmp_path / 'gone.png'},\n")

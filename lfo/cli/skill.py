@@ -247,21 +247,44 @@ def _done(item: dict, record, target: str) -> dict:
     return row
 
 
-def _teach_item(job) -> tuple[dict, str | None]:
-    """(the summary row, the record's YAML text or None): a worker teaches, the caller writes, so
-    a worker on another machine needs no access to the output folder."""
+BATCH_CHUNK = 8  # demonstrations a worker takes at once: their images go through the CNN together
+
+
+def _teach_chunk(job) -> list[tuple[dict, str | None]]:
+    """(the summary row, the record's YAML text or None) of each demonstration of a chunk: a
+    worker teaches, the caller writes, so a worker on another machine needs no access to the
+    output folder. The chunk's images are recognised in one forward pass."""
+    from lfo_base.errors import LfoError
+
+    items, kind, timings, physics = job
+    try:
+        seen = _batch_teacher.see([item["image"] for item in items])
+    except Exception as err:  # an lfo bug in the shared forward pass: every item of the chunk says so
+        seen = [err] * len(items)
+    out = []
+    for item, evidence in zip(items, seen, strict=True):
+        if isinstance(evidence, LfoError):
+            out.append(({"name": item["name"], "image": item["image"], "status": "failed", "error": str(evidence)}, None))
+        elif isinstance(evidence, Exception):
+            error = f"internal error: {type(evidence).__name__}: {evidence}"
+            out.append(({"name": item["name"], "image": item["image"], "status": "failed", "error": error}, None))
+        else:
+            out.append(_teach_item(item, evidence, kind, timings, physics))
+    return out
+
+
+def _teach_item(item: dict, seen, kind: str, timings: bool, physics: bool) -> tuple[dict, str | None]:
     import time
 
     from lfo.skill.record import record_text
     from lfo.skill.scene import default_scene, scene_from_pose
     from lfo_base.errors import LfoError
 
-    item, kind, timings, physics = job
     target = item["name"] + ".yaml"
     try:  # one bad demonstration is recorded in the summary and never stops the batch
         scene = scene_from_pose(item["object_pose"]) if item["object_pose"] else default_scene()
         result = _batch_teacher.teach(
-            item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings, physics=physics
+            item["image"], item["instruction"], item["robot"], scene, kind=kind, timings=timings, physics=physics, seen=seen
         )
         start = time.perf_counter()
         text = record_text(result.record, target)
@@ -324,12 +347,13 @@ def _teach_batch(args) -> int:
     unfinished = remove_unfinished(args.output)
     if todo and os.path.exists(summary_path):  # a summary marks a finished batch; keep the old one as .bak
         os.replace(summary_path, summary_path + ".bak")
-    jobs = [(item, args.kind, args.timings, not args.no_physics) for item in todo]
-    bar = tqdm(total=len(jobs), desc="teach", unit="demo", disable=args.json, dynamic_ncols=True)
+    chunks = [todo[i : i + BATCH_CHUNK] for i in range(0, len(todo), BATCH_CHUNK)]
+    jobs = [(chunk, args.kind, args.timings, not args.no_physics) for chunk in chunks]
+    bar = tqdm(total=len(todo), desc="teach", unit="demo", disable=args.json, dynamic_ncols=True)
     runs = map_jobs(
-        _teach_item, jobs, workers=args.workers, engine=args.engine, address=args.address, init=_init_batch, initargs=(args.db, args.model)
+        _teach_chunk, jobs, workers=args.workers, engine=args.engine, address=args.address, init=_init_batch, initargs=(args.db, args.model)
     )
-    for row, text in runs:
+    for row, text in (taught for chunk in runs for taught in chunk):
         if text is not None:
             start = time.perf_counter()
             write_atomic(os.path.join(args.output, row["record"]), text)

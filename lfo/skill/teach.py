@@ -18,6 +18,7 @@ from lfo.skill.record import (
     WaypointRecord,
     sha256_of,
 )
+from lfo_base.errors import LfoError
 
 
 @dataclass
@@ -31,6 +32,18 @@ class Timings:
 
     def as_dict(self) -> dict[str, float]:
         return {k: round(v, 6) for k, v in self.__dict__.items()}
+
+
+@dataclass(frozen=True)
+class Seen:
+    """What a demonstration's image shows: calibrated p(g|i) (one per class), the hand (see
+    :func:`lfo.recognition.recognize.assess_hands`; None without a laterality head), the
+    out-of-distribution (score, threshold) or None, and the seconds the CNN took for it."""
+
+    p: np.ndarray
+    hand: dict | None
+    check: tuple[float, float] | None
+    seconds: float
 
 
 @dataclass
@@ -55,6 +68,29 @@ class Teacher:
         self.recognizer = Recognizer.load(model_path)
         self.backend = backend
 
+    def see(self, images: list[str], hand_box=None) -> list[Seen | LfoError]:
+        """The evidence of many demonstration images in one forward pass (one more for left
+        hands): per image its :class:`Seen`, or the one-line error loading it raised (a bad
+        file fails alone). Each gets an equal share of the CNN's seconds."""
+        from lfo.recognition.images import load_image
+        from lfo.recognition.recognize import assess_hands
+
+        start = time.perf_counter()
+        out: list = [None] * len(images)
+        loaded = []
+        for i, image in enumerate(images):
+            try:
+                loaded.append((i, load_image(image, self.recognizer.input_size, hand_box)))
+            except LfoError as err:
+                out[i] = err
+        if loaded:
+            evidence, hands = assess_hands(self.recognizer, np.stack([im for _, im in loaded]))
+            share = (time.perf_counter() - start) / len(loaded)
+            for k, (i, _) in enumerate(loaded):
+                check = None if evidence.scores is None else (float(evidence.scores[k]), evidence.threshold)
+                out[i] = Seen(evidence.p[k], hands[k], check, share)
+        return out
+
     def teach(
         self,
         image: str | None,
@@ -68,6 +104,7 @@ class Teacher:
         physics: bool = True,
         partial: bool = False,
         hand_box=None,
+        seen: Seen | None = None,
     ) -> Teaching:
         """Parse, recognise (unless ``grasp_type`` is given), plan every clause and build the record.
 
@@ -77,12 +114,12 @@ class Teacher:
         its execution in MuJoCo physics. With ``partial``, an instruction whose clauses cannot
         all be planned gets the longest feasible prefix of them (then a lift), flagged.
         ``hand_box`` (x0, y0, x1, y1 pixels) crops the image around the hand
-        (:mod:`lfo.recognition.images`).
+        (:mod:`lfo.recognition.images`). ``seen``, where given, is the image's evidence
+        already computed by :meth:`see` (a batch's images in one forward pass).
         """
         from grasp_map.hand_map import hand_map_for
         from lfo.parsing import parse_instruction
-        from lfo.recognition.images import load_image
-        from lfo.recognition.recognize import assess_hands, fuse_one, with_hand
+        from lfo.recognition.recognize import fuse_one, with_hand
         from lfo.skill.clauses import clause_goals
         from robots.model import load_robot
 
@@ -92,17 +129,16 @@ class Teacher:
         clock.parse = time.perf_counter() - t
         object_name = scene.object or parsed.object
         flags = []
-        t = time.perf_counter()
         check, hand = None, None  # the image's out-of-distribution (score, threshold); the hand it shows
         if image is not None:
-            evidence, hands = assess_hands(self.recognizer, load_image(image, self.recognizer.input_size, hand_box)[None])
-            p_model, hand = evidence.p[0], hands[0]
-            if evidence.scores is not None:
-                check = (float(evidence.scores[0]), evidence.threshold)
+            if seen is None:
+                seen = self.see([image], hand_box)[0]
+                if not isinstance(seen, Seen):
+                    raise seen
+            p_model, hand, check, clock.cnn = seen.p, seen.hand, seen.check, seen.seconds
         else:
             p_model = np.full(len(self.recognizer.classes), 1.0 / len(self.recognizer.classes))
             flags.append("no image: p(g|i) uniform")
-        clock.cnn = time.perf_counter() - t
         t = time.perf_counter()
         result = with_hand(fuse_one(self.recognizer, p_model, self.db, object_name, kind, str(image), check), hand)
         clock.fusion = time.perf_counter() - t

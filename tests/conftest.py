@@ -40,3 +40,21 @@ def run_lfo(*args: str, env: dict | None = None, input: str | None = None) -> su
     full_env = user_env()
     full_env.update(env or {})
     return subprocess.run([str(LFO), *args], capture_output=True, text=True, env=full_env, input=input, timeout=120)
+
+
+@pytest.fixture(scope="module")
+def renderer():
+    """A small offscreen MyoHand renderer (64 px), one per test module."""
+    from lfo.synth.render import GraspRenderer
+
+    r = GraspRenderer(64)
+    yield r
+    r.close()
+
+
+def synth_item(set_name, obj, grasp, index=0, seed=0):
+    """Image ``index`` of (``obj``, ``grasp``) in the synthetic set ``set_name`` as planned with ``seed``."""
+    from lfo.synth.run import build_plan
+
+    _, _, items = build_plan(set_name, index + 1, seed, None)
+    return next(i for i in items if i.object == obj and i.grasp == grasp and i.index == index)

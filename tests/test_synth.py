@@ -13,21 +13,7 @@ from lfo.synth.run import build_plan, render_set
 from lfo.synth.sets import looks, pairs, parse_splits, set_spec
 from lfo_base.errors import InputError
 
-from conftest import run_lfo
-
-
-@pytest.fixture(scope="module")
-def renderer():
-    from lfo.synth.render import GraspRenderer
-
-    r = GraspRenderer(64)
-    yield r
-    r.close()
-
-
-def _item(set_name, obj, grasp, index=0, seed=0):
-    _, _, items = build_plan(set_name, index + 1, seed, None)
-    return next(i for i in items if i.object == obj and i.grasp == grasp and i.index == index)
+from conftest import run_lfo, synth_item
 
 
 def test_files_and_manifest_agree_and_resume(tmp_path):
@@ -74,9 +60,9 @@ def test_files_and_manifest_agree_and_resume(tmp_path):
 
 def test_same_seed_same_pixels_other_seed_other_pixels(renderer):
     spec = set_spec("ycb")
-    a = renderer.render(_item("ycb", "mug", "large_diameter", seed=1), spec)
-    b = renderer.render(_item("ycb", "mug", "large_diameter", seed=1), spec)
-    c = renderer.render(_item("ycb", "mug", "large_diameter", seed=2), spec)
+    a = renderer.render(synth_item("ycb", "mug", "large_diameter", seed=1), spec)
+    b = renderer.render(synth_item("ycb", "mug", "large_diameter", seed=1), spec)
+    c = renderer.render(synth_item("ycb", "mug", "large_diameter", seed=2), spec)
     assert a.shape == (64, 64, 3) and a.dtype == np.uint8
     assert np.array_equal(a, b)
     assert np.abs(a.astype(int) - c.astype(int)).mean() > 5
@@ -87,7 +73,7 @@ def test_grasp_types_give_different_hands(renderer):
     from dataclasses import replace
 
     spec = set_spec("mimed-test")
-    base = _item("mimed-test", "fork", "tripod")
+    base = synth_item("mimed-test", "fork", "tripod")
     images = {}
     for grasp in ("tripod", "prismatic_4_finger", "prismatic_2_finger"):
         images[grasp] = renderer.render(replace(base, grasp=grasp), spec).astype(int)
@@ -119,7 +105,7 @@ def test_mimed_scenes_have_no_object_geometry(renderer):
     from lfo.synth.scene import HIDDEN_GROUP
 
     spec = set_spec("mimed-test")
-    item = _item("mimed-test", "apple", "power_sphere")
+    item = synth_item("mimed-test", "apple", "power_sphere")
     renderer.render(item, spec)
     scene = renderer.scene
     assert all(scene.model.geom_group[g] == HIDDEN_GROUP for g in scene._slots)
@@ -202,7 +188,7 @@ def test_the_sampled_sun_shades_the_picture(renderer):
     from dataclasses import replace
 
     spec = set_spec("ycb")
-    item = _item("ycb", "chip_can", "large_diameter")
+    item = synth_item("ycb", "chip_can", "large_diameter")
 
     def shot(**light):
         return renderer.render(replace(item, params=replace(item.params, **light)), spec).astype(int)

@@ -11,25 +11,13 @@ from lfo.synth.randomise import kelvin_rgb
 from lfo.synth.run import build_plan, render_set
 from lfo.synth.sets import set_spec
 
-
-def _item(set_name, obj, grasp, index=0, seed=0):
-    _, _, items = build_plan(set_name, index + 1, seed, None)
-    return next(i for i in items if i.object == obj and i.grasp == grasp and i.index == index)
+from conftest import synth_item
 
 
 def _quiet(r, **changes):
     """``r`` with every camera effect off, then ``changes``."""
     off = dict(roll_deg=0.0, blur_px=0.0, occluder=None, exposure=0.0, noise_std=0.0, jpeg_quality=0, left=False)
     return replace(r, **{**off, **changes})
-
-
-@pytest.fixture(scope="module")
-def renderer():
-    from lfo.synth.render import GraspRenderer
-
-    r = GraspRenderer(64)
-    yield r
-    r.close()
 
 
 @pytest.fixture(scope="module")
@@ -42,8 +30,8 @@ def test_only_the_randomised_set_draws_and_its_draws_are_seeded(draws):
     assert set_spec("ycb-varied").randomise and not set_spec("ycb").randomise
     _, _, plain = build_plan("ycb", 1, 0, None)
     assert all(i.params.randomised is None for i in plain)
-    assert _item("ycb-varied", "mug", "precision_sphere", 2).params == _item("ycb-varied", "mug", "precision_sphere", 2).params
-    assert _item("ycb-varied", "mug", "precision_sphere", 2, seed=1).params != _item("ycb-varied", "mug", "precision_sphere", 2).params
+    assert synth_item("ycb-varied", "mug", "precision_sphere", 2).params == synth_item("ycb-varied", "mug", "precision_sphere", 2).params
+    assert synth_item("ycb-varied", "mug", "precision_sphere", 2, seed=1).params != synth_item("ycb-varied", "mug", "precision_sphere", 2).params
     # every draw varies over the set, within its stated ranges
     fov = np.array([d.fov_deg for d in draws])
     assert 35 <= fov.min() < 45 and 65 < fov.max() <= 75
@@ -106,8 +94,8 @@ def test_auto_exposure_brings_a_dark_picture_up(draws):
 
 
 def test_randomised_render_is_reproducible_and_leaves_the_plain_scene_as_it_was(renderer):
-    plain_item = _item("ycb", "mug", "large_diameter")
-    varied_item = _item("ycb-varied", "mug", "large_diameter", 1)
+    plain_item = synth_item("ycb", "mug", "large_diameter")
+    varied_item = synth_item("ycb-varied", "mug", "large_diameter", 1)
     first = renderer.render(plain_item, set_spec("ycb"))
     varied = renderer.render(varied_item, set_spec("ycb-varied"))
     again = renderer.render(varied_item, set_spec("ycb-varied"))
@@ -119,7 +107,7 @@ def test_randomised_render_is_reproducible_and_leaves_the_plain_scene_as_it_was(
 def test_every_scene_draw_shows(renderer, draws):
     """Table, clutter, sleeve, three lights with shadows: each changes the picture."""
     scene = renderer.scene
-    item = _item("ycb-varied", "apple", "power_sphere")
+    item = synth_item("ycb-varied", "apple", "power_sphere")
     spec = set_spec("ycb-varied")
     base = _quiet(item.params.randomised, table_rgb=None, clutter=(), sleeve_rgb=None, shadows=False, lights=draws[0].lights[:1])
     with_clutter = next(d for d in draws if len(d.clutter) == 4).clutter

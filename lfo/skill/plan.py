@@ -387,25 +387,23 @@ def _grasp_step(candidate: GraspCandidate) -> PlannedStep:
 
 def _raised(candidate: GraspCandidate, height: float) -> GraspCandidate:
     """The candidate with the hand ``height`` m higher (grasp and pre-grasp)."""
-    lift = height * UP
-    return replace(
-        candidate,
-        grip=f"{candidate.grip} raised {round(height * 1e3, 1):g} mm",
-        pose=pin.SE3(candidate.pose.rotation, candidate.pose.translation + lift),
-        pregrasp=pin.SE3(candidate.pregrasp.rotation, candidate.pregrasp.translation + lift),
-    )
+    return _shifted(candidate, height * UP, f"raised {round(height * 1e3, 1):g} mm")
 
 
 def _backed_off(candidate: GraspCandidate, distance: float) -> GraspCandidate:
     """The candidate with the hand ``distance`` m further back along its approach."""
     if distance == 0:
         return candidate
-    back = -distance * candidate.approach
+    return _shifted(candidate, -distance * candidate.approach, f"{round(distance * 1e3, 1):g} mm out")
+
+
+def _shifted(candidate: GraspCandidate, by: np.ndarray, note: str) -> GraspCandidate:
+    """The candidate with the hand moved by ``by`` (m, base frame) at grasp and pre-grasp, ``note`` added to its grip."""
     return replace(
         candidate,
-        grip=f"{candidate.grip} {round(distance * 1e3, 1):g} mm out",
-        pose=pin.SE3(candidate.pose.rotation, candidate.pose.translation + back),
-        pregrasp=pin.SE3(candidate.pregrasp.rotation, candidate.pregrasp.translation + back),
+        grip=f"{candidate.grip} {note}",
+        pose=pin.SE3(candidate.pose.rotation, candidate.pose.translation + by),
+        pregrasp=pin.SE3(candidate.pregrasp.rotation, candidate.pregrasp.translation + by),
     )
 
 

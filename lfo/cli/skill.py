@@ -254,23 +254,23 @@ def _teach_chunk(job) -> list[tuple[dict, str | None]]:
     """(the summary row, the record's YAML text or None) of each demonstration of a chunk: a
     worker teaches, the caller writes, so a worker on another machine needs no access to the
     output folder. The chunk's images are recognised in one forward pass."""
-    from lfo_base.errors import LfoError
-
     items, kind, timings, physics = job
     try:
         seen = _batch_teacher.see([item["image"] for item in items])
     except Exception as err:  # an lfo bug in the shared forward pass: every item of the chunk says so
         seen = [err] * len(items)
-    out = []
-    for item, evidence in zip(items, seen, strict=True):
-        if isinstance(evidence, LfoError):
-            out.append(({"name": item["name"], "image": item["image"], "status": "failed", "error": str(evidence)}, None))
-        elif isinstance(evidence, Exception):
-            error = f"internal error: {type(evidence).__name__}: {evidence}"
-            out.append(({"name": item["name"], "image": item["image"], "status": "failed", "error": error}, None))
-        else:
-            out.append(_teach_item(item, evidence, kind, timings, physics))
-    return out
+    return [
+        (_failed(item, evidence), None) if isinstance(evidence, Exception) else _teach_item(item, evidence, kind, timings, physics)
+        for item, evidence in zip(items, seen, strict=True)
+    ]
+
+
+def _failed(item: dict, err: Exception) -> dict:
+    """The summary row of a demonstration that failed: the one-line error, or an lfo bug said as one."""
+    from lfo_base.errors import LfoError
+
+    error = str(err) if isinstance(err, LfoError) else f"internal error: {type(err).__name__}: {err}"
+    return {"name": item["name"], "image": item["image"], "status": "failed", "error": error}
 
 
 def _teach_item(item: dict, seen, kind: str, timings: bool, physics: bool) -> tuple[dict, str | None]:
@@ -278,7 +278,6 @@ def _teach_item(item: dict, seen, kind: str, timings: bool, physics: bool) -> tu
 
     from lfo.skill.record import record_text
     from lfo.skill.scene import default_scene, scene_from_pose
-    from lfo_base.errors import LfoError
 
     target = item["name"] + ".yaml"
     try:  # one bad demonstration is recorded in the summary and never stops the batch
@@ -292,11 +291,8 @@ def _teach_item(item: dict, seen, kind: str, timings: bool, physics: bool) -> tu
         if timings:
             row["seconds"] = {**result.timings.as_dict(), "writing": round(time.perf_counter() - start, 6)}
         return row, text
-    except LfoError as err:
-        return {"name": item["name"], "image": item["image"], "status": "failed", "error": str(err)}, None
-    except Exception as err:  # an lfo bug on this item: keep going, say so
-        error = f"internal error: {type(err).__name__}: {err}"
-        return {"name": item["name"], "image": item["image"], "status": "failed", "error": error}, None
+    except Exception as err:  # a bad demonstration, or an lfo bug on this item: keep going, say so
+        return _failed(item, err), None
 
 
 def _check_batch_config(args) -> None:

@@ -75,15 +75,23 @@ def check_target(target: pin.SE3) -> pin.SE3:
     if not isinstance(target, pin.SE3):
         raise InputError(f"target: expected a pose (pin.SE3), got {type(target).__name__}")
     p, R = target.translation, target.rotation
-    if not math.isfinite(float(p.sum() + R.sum())):  # one check catches any NaN or inf
-        raise InputError("target: position and rotation must be finite (no NaN or inf)")
-    if float(np.abs(p).max()) > MAX_REACH:
-        raise InputError(
-            f"target: position {p.tolist()} m is more than {MAX_REACH:g} m from the base frame; is it in metres?"
-        )
-    if np.abs(R @ R.T - np.eye(3)).max() > 1e-9 or np.linalg.det(R) < 0:
+    reach = float(np.abs(p).max())
+    skew = float(np.abs(R @ R.T - _EYE3).max())
+    if not (reach <= MAX_REACH and skew <= 1e-9):  # NaN fails both comparisons: one test on the common path
+        if not math.isfinite(float(p.sum() + R.sum())):
+            raise InputError("target: position and rotation must be finite (no NaN or inf)")
+        if reach > MAX_REACH:
+            raise InputError(
+                f"target: position {p.tolist()} m is more than {MAX_REACH:g} m from the base frame; is it in metres?"
+            )
+        raise InputError("target: the rotation is not a proper rotation matrix")
+    (a, b, c), (d, e, f), (g, h, i) = R.tolist()  # the determinant in floats: NumPy's costs more than the rest
+    if a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g) < 0:
         raise InputError("target: the rotation is not a proper rotation matrix")
     return target
+
+
+_EYE3 = np.eye(3)
 
 
 def solve(
@@ -156,6 +164,11 @@ class PinocchioIK:
     first_iterations: int = 15
     restart_iterations: int = 12
     stall: int = 3  # rejected steps in a row that end an attempt
+    # The attempt from the caller's seed ends at its first rejected step where restarts may
+    # follow: from a far seed (home, for a random target) the seed table's nearest poses
+    # converge more often than a stalling descent recovers (10,000 Panda benchmark targets:
+    # 11.0 iterations a solve against 12.7). Without restarts it gets ``stall``.
+    first_stall: int = 1
     # An attempt that ends within this pose error (log6 norm) goes on as a patient descent of
     # up to ``polish_iterations`` before any restart: near a singular arm LM needs many small
     # steps (14 of the 20 misses of the 10,000 Panda benchmark targets ended 0.1-1 mm short).
@@ -167,6 +180,7 @@ class PinocchioIK:
         from scipy.linalg import get_lapack_funcs
 
         self.data = self.robot.model.createData()
+        self.frame_name = self.robot.model.frames[self.frame_id].name
         self.arm_q = _as_slice(self.robot.arm_q)  # a slice when contiguous: views, not copies
         self.arm_v = _as_slice(self.robot.arm_v)
         self.lo = self.robot.lower[self.robot.arm_q]
@@ -233,7 +247,7 @@ class PinocchioIK:
         q, total, restarts = seed, 0, 0
         iterations = self.first_iterations
         while True:
-            q, err, its, ok = self._attempt(q, target, tolerance, iterations, deadline)
+            q, err, its, ok = self._attempt(q, target, tolerance, iterations, deadline, self.first_stall if restarts == 0 < max_restarts else None)
             total += its
             if not ok and err @ err < self.polish_below**2:
                 q, err, its, ok = self._attempt(q, target, tolerance, self.polish_iterations, deadline, stall=self.polish_iterations)
@@ -242,17 +256,22 @@ class PinocchioIK:
             if ok or restarts >= max_restarts or (deadline is not None and time.perf_counter() > deadline):
                 break
             restarts += 1
-            q = seed.copy()
             if seeds is None:  # the first attempt failed: now look for table poses near the target
-                seeds = iter(table.nearest(target.translation, target.rotation))
-            near = next(seeds, None)
-            if near is None:
-                rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
-                near = rng.uniform(self.seed_lo, self.seed_hi)
-            q[self.arm_q] = near
+                seeds = self._starts(table, target, rng)
+            q = seed.copy()
+            q[self.arm_q] = next(seeds)
             iterations = self.restart_iterations
-        frame = self.robot.model.frames[self.frame_id].name
-        return best.result(self.robot, total, restarts, start, "pinocchio", tolerance, frame, deadline)
+        return best.result(self.robot, total, restarts, start, "pinocchio", tolerance, self.frame_name, deadline)
+
+    def _starts(self, table, target, rng):
+        """Arm configurations to restart from: the table's nearest to the target, then the next
+        nearest, then seeded random ones."""
+        p, R = target.translation, target.rotation
+        yield from table.nearest(p, R)
+        yield from table.nearest(p, R, table.K_MORE)[table.K :]
+        rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+        while True:
+            yield rng.uniform(self.seed_lo, self.seed_hi)
 
 
 class _SeedTable:
@@ -260,7 +279,10 @@ class _SeedTable:
 
     SIZE = 20000
     K = 12
-    ROTATION_WEIGHT = 1.0  # m per unit of quaternion distance
+    K_MORE = 48  # the nearest queried again, where the first K failed, for the next K_MORE - K
+    # m per unit of quaternion distance: 0.5 restarts converge sooner than 1.0 (10,000 benchmark
+    # targets: 10.7 against 10.9 iterations a solve on the Panda, 12.4 against 13.3 on the UR5)
+    ROTATION_WEIGHT = 0.5
 
     def __init__(self, robot, frame_id: int, seed: int = 12345):
         from scipy.spatial import cKDTree
@@ -269,7 +291,7 @@ class _SeedTable:
 
         # The table depends only on the robot's files, the frame and the seed: built once per
         # machine (about a second), then read from the user's cache.
-        name = f"ik-seeds-{robot.digest[:24]}-{frame_id}-{seed}-{self.SIZE}.npz"
+        name = f"ik-seeds-{robot.digest[:24]}-{frame_id}-{seed}-{self.SIZE}-w{self.ROTATION_WEIGHT:g}.npz"
         stored = load_arrays(name)
         if stored is not None and {"arm", "keys"} <= stored.keys() and stored["arm"].shape == (self.SIZE, len(robot.arm_q)):
             self.arm, keys = stored["arm"], stored["keys"]
@@ -299,9 +321,9 @@ class _SeedTable:
             quaternion = -quaternion
         return np.concatenate([p, self.ROTATION_WEIGHT * quaternion])
 
-    def nearest(self, p, R) -> np.ndarray:
-        """(K, n_arm) arm configurations whose poses are nearest (p, R), nearest first."""
-        _, index = self.tree.query(self._key(p, R), k=self.K, eps=0.5)
+    def nearest(self, p, R, k: int | None = None) -> np.ndarray:
+        """(k, n_arm) arm configurations whose poses are nearest (p, R), nearest first (k: K)."""
+        _, index = self.tree.query(self._key(p, R), k=k or self.K, eps=0.5)
         return self.arm[np.atleast_1d(index)]
 
 
@@ -340,15 +362,13 @@ class _Best:
         return converged
 
     def result(self, robot, iterations, restarts, start, backend, tolerance, frame, deadline) -> IKResult:
-        done = self.err is not None and self.err @ self.err <= tolerance * tolerance and robot.in_limits(self.q)
-        if self.refused is not None and not done:
-            q, err = self.refused
-            return replace(
-                _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame, deadline),
-                converged=False,
-                reason=REASON_REJECTED,
-            )
-        return _result(robot, self.q, self.err, iterations, restarts, start, backend, tolerance, frame, deadline)
+        if self.err is not None:
+            result = _result(robot, self.q, self.err, iterations, restarts, start, backend, tolerance, frame, deadline)
+            if result.converged or self.refused is None:
+                return result
+        q, err = self.refused  # every converged configuration was refused: say so, with one of them
+        result = _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame, deadline)
+        return replace(result, converged=False, reason=REASON_REJECTED)
 
 
 def _result(robot, q, err, iterations, restarts, start, backend, tolerance, frame, deadline) -> IKResult:

@@ -168,10 +168,10 @@ def test_singular_and_limit_configurations_are_solved_or_reported(name):
 
 @pytest.mark.parametrize(
     "arm",
-    [  # benchmark targets (benchmarks/ik.py, seed 0) whose attempts end 0.03-0.5 mm short, near singular arms
+    [  # benchmark targets (benchmarks/ik.py, seed 0) whose attempts end 0.03-0.11 mm short, near singular arms
         [0.398342, 0.065878, 0.655512, -0.437114, 0.024365, 1.411887, -1.410564],
-        [-1.334373, 1.746158, 0.454647, -0.412992, 1.108231, 0.32717, -0.053914],
-        [1.781096, 0.51652, -1.714432, -0.427088, 0.230336, 2.427091, 0.4378],
+        [-0.819117, 1.488013, -2.075058, -0.520729, -0.54612, 0.705372, 2.80971],
+        [0.313463, 0.854688, -1.738055, -0.46714, 2.014266, 2.164607, -2.138499],
     ],
 )
 def test_near_misses_are_polished_instead_of_restarted(arm):
@@ -191,6 +191,47 @@ def test_near_misses_are_polished_instead_of_restarted(arm):
     r = solve(robot, target, max_restarts=2, rng=0)
     assert r.converged and r.restarts <= 2
     assert np.linalg.norm(pin.log6(robot.fk(r.q).actInv(target)).vector) <= 1e-5
+
+
+def test_restarts_take_the_tables_next_nearest_before_random_ones():
+    from itertools import islice
+
+    from robots.ik import _seed_table, _solver
+
+    robot = load_robot("panda")
+    fid = robot.frame_id(None)
+    solver, table = _solver(robot, fid, "pinocchio"), _seed_table(robot, fid)
+    target = _targets(robot, 1, seed=3)[0]
+    starts = np.array(list(islice(solver._starts(table, target, 0), table.K_MORE + 3)))
+    nearest = table.nearest(target.translation, target.rotation, table.K_MORE)
+    np.testing.assert_array_equal(starts[: table.K_MORE], nearest)
+    assert len({tuple(row) for row in starts}) == len(starts)  # no start is tried twice
+    randoms = starts[table.K_MORE :]
+    assert np.all((randoms >= solver.seed_lo) & (randoms <= solver.seed_hi))
+    again = np.array(list(islice(solver._starts(table, target, 0), table.K_MORE + 3)))
+    np.testing.assert_array_equal(again, starts)  # the random ones come from the seed
+
+
+def test_the_seeds_attempt_stops_at_a_rejected_step_only_where_restarts_follow(monkeypatch):
+    from robots.ik import PinocchioIK, _solver
+
+    robot = load_robot("panda")
+    solver = _solver(robot, robot.frame_id(None), "pinocchio")
+    stalls = []
+    attempt = PinocchioIK._attempt
+
+    def recorded(self, q, target, tolerance, iterations, deadline, stall=None):
+        stalls.append(self.stall if stall is None else stall)
+        return attempt(self, q, target, tolerance, iterations, deadline, stall)
+
+    monkeypatch.setattr(PinocchioIK, "_attempt", recorded)
+    target = _targets(robot, 1, seed=5)[0]
+    solve(robot, target, max_restarts=0, rng=0)  # following a path: one patient attempt from the seed
+    assert stalls == [solver.stall]
+    stalls.clear()
+    r = solve(robot, target, max_restarts=40, rng=0)
+    assert stalls[0] == solver.first_stall < solver.stall and r.converged
+    assert all(s in (solver.stall, solver.polish_iterations) for s in stalls[1:])
 
 
 @pytest.mark.parametrize("name", ["panda", "ur5_allegro"])

@@ -27,8 +27,10 @@ from robots.ik import IK_RESTARTS, MAX_REACH, TOLERANCE, _seed_table, check_targ
 ROUND_ITERATIONS = 12  # LM iterations before an unconverged target restarts
 STALL = 3  # rejected steps in a row that end a target's round early
 POLISH_BELOW = 0.01  # residual norm under which an unconverged target gets the final, longer descent
-POLISH_ITERATIONS = 200
-PARALLEL = 4096  # attempts run side by side once few targets are left
+POLISH_ITERATIONS = 100
+# Attempts run side by side once few targets are left, up to this many in all: a wider round
+# costs more than the rounds it saves (10,000 benchmark targets: 50 us a target at 512, 60 at 4096)
+PARALLEL = 512
 REVOLUTE = {"JointModelRX": (1, 0, 0), "JointModelRY": (0, 1, 0), "JointModelRZ": (0, 0, 1)}
 PRISMATIC = {"JointModelPX": (1, 0, 0), "JointModelPY": (0, 1, 0), "JointModelPZ": (0, 0, 1)}
 
@@ -200,12 +202,19 @@ def solve_batch(
 
 class _Starts:
     """The start configurations of each target, in order: the given seed (if any), the seed
-    table's configurations nearest its pose (nearest first), then seeded random ones."""
+    table's configurations nearest its pose (nearest first), then seeded random ones. The
+    table is asked for a target's nearest one at first, for the next ones only where it
+    needs them."""
 
     def __init__(self, robot, chain, fid, target_R, target_p, seed, rng):
         self.lo, self.hi = robot.lower[chain.q_index], robot.upper[chain.q_index]
         self.seed = seed
-        self.nearest = _nearest_seeds(robot, chain, fid, target_R, target_p)  # (N, K, n)
+        self.table = _seed_table(robot, fid)
+        self.keys = _table_keys(self.table, target_R, target_p)
+        column = {int(i): c for c, i in enumerate(robot.arm_q)}
+        self.arm = self.table.arm[:, [column[i] for i in chain.q_index]]  # (table size, n)
+        self.index = np.zeros((len(target_p), self.table.K), dtype=int)  # table rows, nearest first
+        self.known = np.zeros(len(target_p), dtype=int)  # how many of them were asked for
         self.rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
 
     def take(self, rows: np.ndarray, start: int) -> np.ndarray:
@@ -214,8 +223,14 @@ class _Starts:
             if start == 0:
                 return np.tile(self.seed, (len(rows), 1))
             start -= 1
-        if start < self.nearest.shape[1]:
-            return self.nearest[rows, start]
+        if start < self.table.K:
+            ask = rows[self.known[rows] <= start]
+            if len(ask):
+                k = 1 if start == 0 else self.table.K
+                _, index = self.table.tree.query(self.keys[ask], k=k, eps=0.5)
+                self.index[ask, :k] = np.asarray(index).reshape(len(ask), k)
+                self.known[ask] = k
+            return self.arm[self.index[rows, start]]
         margin = 0.02 * (self.hi - self.lo)
         return self.rng.uniform(self.lo + margin, self.hi - margin, size=(len(rows), len(self.lo)))
 
@@ -228,8 +243,8 @@ def _checked_targets(targets) -> tuple[np.ndarray, np.ndarray]:
         bad = next(i for i, t in enumerate(targets) if not isinstance(t, pin.SE3))
         raise InputError(f"target {bad}: expected a pose (pin.SE3), got {type(targets[bad]).__name__}")
     n = len(targets)
-    R = np.array([t.rotation for t in targets]).reshape(n, 3, 3)
-    p = np.array([t.translation for t in targets]).reshape(n, 3)
+    homogeneous = np.array([t.homogeneous for t in targets]).reshape(n, 4, 4)  # one copy out of each pose
+    R, p = homogeneous[:, :3, :3], homogeneous[:, :3, 3]
     orthonormal = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(axis=(1, 2), initial=0.0) <= 1e-9
     good = np.isfinite(R).all(axis=(1, 2)) & np.isfinite(p).all(axis=1) & (np.abs(p).max(axis=1, initial=0.0) <= MAX_REACH)
     good &= orthonormal & (np.linalg.det(R) > 0)
@@ -243,17 +258,13 @@ def _checked_targets(targets) -> tuple[np.ndarray, np.ndarray]:
     return R, p
 
 
-def _nearest_seeds(robot, chain, fid, target_R, target_p) -> np.ndarray:
-    """(N, K, n) chain configurations of the seed table whose poses are nearest each target's."""
+def _table_keys(table, target_R, target_p) -> np.ndarray:
+    """(N, 7) the seed table's keys of the target poses: position, weighted quaternion."""
     from scipy.spatial.transform import Rotation
 
-    table = _seed_table(robot, fid)
     quaternions = Rotation.from_matrix(target_R).as_quat()  # x, y, z, w, as the table's keys
     quaternions *= np.where(quaternions[:, 3:] < 0, -1.0, 1.0)
-    keys = np.concatenate([target_p, table.ROTATION_WEIGHT * quaternions], axis=1)
-    _, index = table.tree.query(keys, k=table.K, eps=0.5)
-    column = {int(i): c for c, i in enumerate(robot.arm_q)}
-    return table.arm[:, [column[i] for i in chain.q_index]][np.asarray(index).reshape(len(keys), -1)]
+    return np.concatenate([target_p, table.ROTATION_WEIGHT * quaternions], axis=1)
 
 
 def _rounds(chain, q, target_R, target_p, lo, hi, tolerance, polish: bool = False):

@@ -267,8 +267,10 @@ class PinocchioIK:
         """Arm configurations to restart from: the table's nearest to the target, then the next
         nearest, then seeded random ones."""
         p, R = target.translation, target.rotation
-        yield from table.nearest(p, R)
-        yield from table.nearest(p, R, table.K_MORE)[table.K :]
+        first = table.nearest_rows(p, R, table.K)
+        yield from table.arm[first]
+        more = table.nearest_rows(p, R, table.K_MORE)  # an approximate search: the first K may be among them
+        yield from table.arm[more[~np.isin(more, first)]]
         rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
         while True:
             yield rng.uniform(self.seed_lo, self.seed_hi)
@@ -321,10 +323,9 @@ class _SeedTable:
             quaternion = -quaternion
         return np.concatenate([p, self.ROTATION_WEIGHT * quaternion])
 
-    def nearest(self, p, R, k: int | None = None) -> np.ndarray:
-        """(k, n_arm) arm configurations whose poses are nearest (p, R), nearest first (k: K)."""
-        _, index = self.tree.query(self._key(p, R), k=k or self.K, eps=0.5)
-        return self.arm[np.atleast_1d(index)]
+    def nearest_rows(self, p, R, k: int) -> np.ndarray:
+        """(k,) rows of the table whose poses are nearest (p, R), nearest first."""
+        return np.atleast_1d(self.tree.query(self._key(p, R), k=k, eps=0.5)[1])
 
 
 _tables: dict[tuple[str, int], _SeedTable] = {}

@@ -202,13 +202,15 @@ def test_restarts_take_the_tables_next_nearest_before_random_ones():
     fid = robot.frame_id(None)
     solver, table = _solver(robot, fid, "pinocchio"), _seed_table(robot, fid)
     target = _targets(robot, 1, seed=3)[0]
-    starts = np.array(list(islice(solver._starts(table, target, 0), table.K_MORE + 3)))
-    nearest = table.nearest(target.translation, target.rotation, table.K_MORE)
-    np.testing.assert_array_equal(starts[: table.K_MORE], nearest)
-    assert len({tuple(row) for row in starts}) == len(starts)  # no start is tried twice
-    randoms = starts[table.K_MORE :]
+    first = table.nearest_rows(target.translation, target.rotation, table.K)
+    more = table.nearest_rows(target.translation, target.rotation, table.K_MORE)
+    rows = np.concatenate([first, more[~np.isin(more, first)]])
+    assert len(rows) >= table.K_MORE - 1 and len(set(rows.tolist())) == len(rows)  # none is tried twice
+    starts = np.array(list(islice(solver._starts(table, target, 0), len(rows) + 3)))
+    np.testing.assert_array_equal(starts[: len(rows)], table.arm[rows])
+    randoms = starts[len(rows) :]
     assert np.all((randoms >= solver.seed_lo) & (randoms <= solver.seed_hi))
-    again = np.array(list(islice(solver._starts(table, target, 0), table.K_MORE + 3)))
+    again = np.array(list(islice(solver._starts(table, target, 0), len(rows) + 3)))
     np.testing.assert_array_equal(again, starts)  # the random ones come from the seed
 
 

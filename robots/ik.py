@@ -162,7 +162,7 @@ class PinocchioIK:
     robot: object
     frame_id: int
     first_iterations: int = 15
-    restart_iterations: int = 12
+    restart_iterations: int = 8  # most restarts that converge take 3-6 (10,000 benchmark targets: 10.2 a solve, 10.7 at 12)
     stall: int = 3  # rejected steps in a row that end an attempt
     # The attempt from the caller's seed ends at its first rejected step where restarts may
     # follow: from a far seed (home, for a random target) the seed table's nearest poses

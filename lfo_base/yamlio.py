@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -71,4 +72,86 @@ def load_package_yaml(package: str, name: str) -> Any:
 
 
 def dump_yaml(data: Any) -> str:
-    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True, default_flow_style=False)
+    """YAML text of plain data (dicts with their key order, lists, str, int, float, bool, None).
+
+    Block style, except that lists of scalars are written on one line (``[0.5, 0.05, 0.0]``).
+    A record's dense paths are thousands of numbers: PyYAML's representer, in Python, took
+    12 ms a record; this writer emits the text directly and leaves only unusual strings (not
+    ASCII) to PyYAML. What it writes reads back equal with :func:`parse_yaml` (tested).
+    """
+    if _is_inline(data):
+        return _flow(data) + "\n"
+    return "\n".join(_block(data)) + "\n"
+
+
+def _is_scalar(value: Any) -> bool:
+    return value is None or isinstance(value, (str, int, float))
+
+
+def _is_inline(value: Any) -> bool:
+    """Written on its line: a scalar, an empty collection or a list of scalars."""
+    if isinstance(value, list):
+        return all(_is_scalar(item) for item in value)
+    return _is_scalar(value) or (isinstance(value, dict) and not value)
+
+
+def _flow(value: Any) -> str:
+    if isinstance(value, list):
+        return "[" + ", ".join(map(_scalar, value)) + "]"
+    return "{}" if isinstance(value, dict) else _scalar(value)
+
+
+def _block(value: Any) -> list[str]:
+    """The lines of a non-empty dict or list at column 0 (sequences in mappings not indented, as PyYAML)."""
+    lines: list[str] = []
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if _is_inline(item):
+                lines.append(f"{_scalar(key)}: {_flow(item)}")
+            else:
+                lines.append(f"{_scalar(key)}:")
+                indent = "  " if isinstance(item, dict) else ""
+                lines.extend(indent + line for line in _block(item))
+        return lines
+    if not isinstance(value, list):
+        raise TypeError(f"cannot write {type(value).__name__} as YAML")
+    for item in value:
+        if _is_inline(item):
+            lines.append("- " + _flow(item))
+        else:
+            first, *rest = _block(item)
+            lines.append("- " + first)
+            lines.extend("  " + line for line in rest)
+    return lines
+
+
+_PLAIN = re.compile(r"[A-Za-z0-9_./][A-Za-z0-9_./()+ -]*")  # no indicator, no ': ' or ' #'
+_resolver = yaml.resolver.Resolver()
+
+
+_SPECIAL_FLOATS = {"inf": ".inf", "-inf": "-.inf", "nan": ".nan"}
+
+
+def _scalar(value: Any) -> str:
+    if type(value) is float:  # the common case first: a record is mostly numbers
+        text = float.__repr__(value)
+        if "n" in text:
+            return _SPECIAL_FLOATS[text]
+        # YAML 1.1 floats need a point: 1e-05 would read back as a string
+        return text.replace("e", ".0e", 1) if "e" in text and "." not in text else text
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return int.__repr__(value)
+    if isinstance(value, float):
+        return _scalar(float(value))
+    if not isinstance(value, str):
+        raise TypeError(f"cannot write {type(value).__name__} as YAML")
+    if _PLAIN.fullmatch(value) and not value.endswith(" "):
+        if _resolver.resolve(yaml.ScalarNode, value, (True, False)) == "tag:yaml.org,2002:str":
+            return value  # plain, and read back as this string (not a number, bool, null or date)
+    if value.isascii() and "\x7f" not in value:
+        return json.dumps(value)  # JSON's escapes of ASCII text are YAML's double-quoted escapes
+    return yaml.dump(value, Dumper=_Dumper, allow_unicode=True, default_style='"', width=1 << 30).rstrip("\n")

@@ -20,8 +20,9 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import pinocchio as pin
@@ -82,10 +83,15 @@ class Contact:
 @dataclass(frozen=True)
 class Clearance:
     """The result of one check: the smallest signed distance over the checked pairs (m, at most
-    the margin) and every pair closer than the margin, nearest first."""
+    the margin) and every pair closer than the margin, nearest first (``contacts``: given, or
+    built by ``pairs()`` the first time they are asked for; most checks need the distance alone)."""
 
     distance: float
-    contacts: tuple[Contact, ...]
+    pairs: tuple[Contact, ...] | Callable[[], tuple[Contact, ...]] = ()
+
+    @cached_property
+    def contacts(self) -> tuple[Contact, ...]:
+        return self.pairs() if callable(self.pairs) else self.pairs
 
     def below(self, limit: float = 0.0) -> tuple[Contact, ...]:
         """The pairs closer than ``limit`` (m); with the default, those that overlap."""
@@ -123,6 +129,7 @@ class CollisionWorld:
             if o.movable
         }
         self._placed: dict[str, bytes] = {}  # movable obstacle -> its pose's bytes, as last put
+        self._ignore_tables: dict[tuple, np.ndarray] = {}
         for name, o in self.obstacles.items():
             if o.movable:
                 self.move(name, o.pose)
@@ -150,22 +157,35 @@ class CollisionWorld:
         mj.mj_kinematics(m, d)
         mj.mj_collision(m, d)
         if not d.ncon:
-            return Clearance(self.margin, ())
+            return Clearance(self.margin)
         owners = self._owner_of_geom[d.contact.geom[: d.ncon]]
-        keep = owners[:, 0] != owners[:, 1]
-        low, high = owners[keep].min(axis=1), owners[keep].max(axis=1)
-        codes, dist = low * len(self._owners) + high, d.contact.dist[: d.ncon][keep]
-        if ignore:
-            codes_ignored = [self._pair_code(*pair) for pair in ignore]
-            allowed = ~np.isin(codes, [c for c in codes_ignored if c is not None])
-            codes, dist, low, high = codes[allowed], dist[allowed], low[allowed], high[allowed]
+        low, high = owners.min(axis=1), owners.max(axis=1)
+        codes, dist = low * len(self._owners) + high, d.contact.dist[: d.ncon].copy()  # the buffer is reused
+        checked = (low != high) & ~self._ignored(ignore)[codes] if ignore else low != high
+        if not checked.all():
+            codes, dist, low, high = codes[checked], dist[checked], low[checked], high[checked]
+        if not len(dist):
+            return Clearance(self.margin)
+        return Clearance(min(self.margin, float(dist.min())), lambda: self._contacts(codes, dist, low, high))
+
+    def _contacts(self, codes, dist, low, high) -> tuple[Contact, ...]:
+        """Each pair's closest contact, nearest first."""
         order = np.lexsort((dist, codes))  # by pair, nearest first: the first of each pair is its closest
-        first = order[np.r_[True, codes[order][1:] != codes[order][:-1]]] if len(order) else order
+        first = order[np.r_[True, codes[order][1:] != codes[order][:-1]]]
         names = self._owners
-        contacts = sorted(
-            (Contact(*sorted((names[low[i]], names[high[i]])), float(dist[i])) for i in first), key=lambda c: c.distance
-        )
-        return Clearance(min([self.margin, *(c.distance for c in contacts)]), tuple(contacts))
+        pairs = (Contact(*sorted((names[low[i]], names[high[i]])), float(dist[i])) for i in first)
+        return tuple(sorted(pairs, key=lambda c: c.distance))
+
+    def _ignored(self, ignore: Iterable[tuple[str, str]]) -> np.ndarray:
+        """(pair codes,) True for the pairs of ``ignore`` (kept for the next checks with the same pairs)."""
+        key = tuple(ignore)
+        table = self._ignore_tables.get(key)
+        if table is None:
+            table = np.zeros(len(self._owners) ** 2, dtype=bool)
+            codes = [self._pair_code(*pair) for pair in key]
+            table[[c for c in codes if c is not None]] = True
+            self._ignore_tables[key] = table
+        return table
 
     def _pair_code(self, first: str, second: str) -> int | None:
         """The index code of a (link or obstacle) pair as :meth:`check` numbers pairs; None

@@ -53,8 +53,8 @@ class SkillWorld:
         self.world = collision_world(robot, [table_obstacle(scene), obstacle, *scene_obstacles(scene)])
         links = set(self.world.links)
         self.contact_links = sorted(set(hand_map.contact_links) & links) or _moved_by_hand(robot, links, robot.spec.hand_joints)
-        self._holding = [(link, OBJECT) for link in self.contact_links]
-        self._holding += [(a, b) for a in self.contact_links for b in self.contact_links if a < b]
+        holding = [(link, OBJECT) for link in self.contact_links]
+        self._holding = tuple(holding + [(a, b) for a in self.contact_links for b in self.contact_links if a < b])
         self.fingers = _fingers(robot, hand_map, links)
         self.last_clearance = float("inf")  # m: the smallest clearance along the last plan checked
 

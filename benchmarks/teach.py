@@ -8,7 +8,9 @@ forward, fusion, planning (strategy + IK for every waypoint) and writing the rec
 Target: everything except the CNN adds at most 20 % on top of it (the median ratio).
 Then `lfo teach --batch` on the same demonstrations with 1 and 2 workers, on local
 processes and on Ray actors (a Ray instance started by the command), with the physics
-check on and off (start-up included: each worker loads the ONNX model and the robots once).
+check on and off (start-up included: each worker loads the ONNX model and the robots once),
+and the same command on the first two demonstrations alone, whose time is taken as the
+start-up (processes or Ray, the model, the robots) to give the steady rate a cluster adds.
 """
 
 from __future__ import annotations
@@ -65,26 +67,41 @@ def main() -> None:
             f"everything but the CNN, median ratio to the CNN forward: {statistics.median(ratios):.2f} (target <= 0.20)"
         )
 
-        manifest = Path(tmp) / "batch.csv"
+        manifest, first_two = Path(tmp) / "batch.csv", Path(tmp) / "first_two.csv"
         manifest.write_text("image,instruction\n" + "".join(f"{i},{t}\n" for i, t in demos))
+        first_two.write_text("image,instruction\n" + "".join(f"{i},{t}\n" for i, t in demos[:2]))
         lfo = Path(sys.executable).with_name("lfo")
+
+        def batch(engine: str, physics: bool, workers: int, source: Path, name: str) -> tuple[float, int]:
+            out = Path(tmp) / name
+            command = [str(lfo), "teach", "--batch", str(source), "-o", str(out), "--robot", args.robot]
+            command += ["--workers", str(workers), "--engine", engine, "--json"]
+            command += [] if physics else ["--no-physics"]
+            start = time.perf_counter()
+            done = subprocess.run(command, capture_output=True, text=True, check=True)
+            summary = json.loads(done.stdout)
+            return time.perf_counter() - start, summary["done"] + summary["infeasible"]
+
         print(f"\nlfo teach --batch, {len(demos)} demonstrations (start-up included)")
-        print(f"{'engine':7s} {'physics':8s} {'workers':>7s} {'wall s':>7s} {'demos/s':>8s} {'vs 1 worker':>12s}")
+        print("start s: the same command on the first two; steady: the other demonstrations over the time past it")
+        print(
+            f"{'engine':7s} {'physics':8s} {'workers':>7s} {'wall s':>7s} {'demos/s':>8s} {'vs 1 worker':>12s}"
+            f" {'start s':>8s} {'steady/s':>9s} {'vs 1 worker':>12s}"
+        )
         for engine in ("local", "ray"):
             for physics in (True, False):
-                one = None
+                one = one_steady = None
                 for workers in (1, 2):
-                    out = Path(tmp) / f"batch_{engine}_{physics}_{workers}"
-                    command = [str(lfo), "teach", "--batch", str(manifest), "-o", str(out), "--robot", args.robot]
-                    command += ["--workers", str(workers), "--engine", engine, "--json"]
-                    command += [] if physics else ["--no-physics"]
-                    start = time.perf_counter()
-                    done = subprocess.run(command, capture_output=True, text=True, check=True)
-                    wall = time.perf_counter() - start
-                    summary = json.loads(done.stdout)
-                    rate = (summary["done"] + summary["infeasible"]) / wall
-                    one = one or rate
-                    print(f"{engine:7s} {'on' if physics else 'off':8s} {workers:7d} {wall:7.1f} {rate:8.2f} {rate / one:12.2f}")
+                    tag = f"{engine}_{physics}_{workers}"
+                    wall, taught = batch(engine, physics, workers, manifest, f"batch_{tag}")
+                    start, _ = batch(engine, physics, workers, first_two, f"start_{tag}")
+                    rate, steady = taught / wall, (taught - 2) / max(wall - start, 1e-9)
+                    one, one_steady = one or rate, one_steady or steady
+                    print(
+                        f"{engine:7s} {'on' if physics else 'off':8s} {workers:7d} {wall:7.1f} {rate:8.2f} {rate / one:12.2f}"
+                        f" {start:8.1f} {steady:9.2f} {steady / one_steady:12.2f}"
+                    )
+
 
 if __name__ == "__main__":
     main()

@@ -37,6 +37,14 @@ def test_the_shipped_export_is_of_the_shipped_checkpoint(shipped):
     assert np.allclose(onnx.calibration.precision, torch.calibration.precision, rtol=0, atol=0)
 
 
+def test_the_onnx_session_takes_its_threads_from_omp_num_threads(monkeypatch):
+    """Batch workers and Ray actors set OMP_NUM_THREADS to their cores: onnxruntime keeps to it."""
+    monkeypatch.setenv("OMP_NUM_THREADS", "1")
+    assert Recognizer.load().engine.session.get_session_options().intra_op_num_threads == 1
+    monkeypatch.delenv("OMP_NUM_THREADS")
+    assert Recognizer.load().engine.session.get_session_options().intra_op_num_threads == 0  # its default: every core
+
+
 def test_onnx_and_torch_give_the_same_outputs_to_1e5(shipped):
     onnx, torch = shipped
     images = _images(12, onnx.input_size, 0)

@@ -16,6 +16,7 @@ import contextlib
 import hashlib
 import io
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -113,6 +114,11 @@ class OnnxNetwork:
         # no busy-waiting threads after a run: they slowed the NumPy work between runs (the
         # out-of-distribution score, the planner) 3 to 10 times
         options.add_session_config_entry("session.intra_op.allow_spinning", "0")
+        # the thread count OpenMP, BLAS and torch take from OMP_NUM_THREADS (which batch workers
+        # and Ray actors set to their cores), not every core of the machine in every worker
+        threads = os.environ.get("OMP_NUM_THREADS", "")
+        if threads.isdigit() and int(threads) > 0:
+            options.intra_op_num_threads = int(threads)
         try:
             self.session = ort.InferenceSession(data, options, providers=["CPUExecutionProvider"])
         except Exception as err:  # onnxruntime raises its own kinds for a foreign or truncated file

@@ -190,27 +190,38 @@ class PinocchioIK:
         self._posv = get_lapack_funcs("posv", dtype=np.float64)
         self._eye = np.eye(6)
 
-    def _jacobian_error(self, q: np.ndarray, target):
-        """(J (6, n_arm) in the frame, pose error log6 (6,)) at ``q``; one kinematics pass."""
-        model, data, fid = self.robot.model, self.data, self.frame_id
-        pin.computeJointJacobians(model, data, q)  # forward kinematics and every joint's Jacobian
-        placement = pin.updateFramePlacement(model, data, fid)
-        jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL)[:, self.arm_v]
-        return jac, pin.log6(placement.actInv(target)).vector
-
     def _error(self, q: np.ndarray, target) -> np.ndarray:
-        return self._jacobian_error(q, target)[1]
+        """The pose error log6 (6,) of the frame at ``q`` (local frame)."""
+        pin.forwardKinematics(self.robot.model, self.data, q)
+        return pin.log6(pin.updateFramePlacement(self.robot.model, self.data, self.frame_id).actInv(target)).vector
 
-    def _attempt(self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float | None, stall: int | None = None):
+    def _attempt(
+        self, q: np.ndarray, target, tolerance: float, iterations: int, deadline: float | None, stall: int | None = None
+    ):
+        """Up to ``iterations`` LM steps from ``q``: (q, log6 error, iterations, converged).
+
+        Written out with its names bound locally: a step is some twenty small calls, and each
+        attribute lookup or helper call added to it costs a few percent of the solve."""
         tol2 = tolerance * tolerance
         stall = self.stall if stall is None else stall
-        jac, err = self._jacobian_error(q, target)
-        cost = float(err.dot(err))
+        model, data, fid = self.robot.model, self.data, self.frame_id
+        kinematics, place, frame_jacobian, log6, local = (
+            pin.computeJointJacobians,  # forward kinematics and every joint's Jacobian in one pass
+            pin.updateFramePlacement,
+            pin.getFrameJacobian,
+            pin.log6,
+            pin.LOCAL,
+        )
+        arm_q, arm_v, lo, hi, posv, eye = self.arm_q, self.arm_v, self.lo, self.hi, self._posv, self._eye
+        clock = time.perf_counter
+        kinematics(model, data, q)
+        err = log6(place(model, data, fid).actInv(target)).vector
+        jac = frame_jacobian(model, data, fid, local)[:, arm_v]
+        cost = err.dot(err)
         damping = 1e-4
         rejected = 0
-        arm_q, lo, hi, posv, eye = self.arm_q, self.lo, self.hi, self._posv, self._eye
-        clock = time.perf_counter
         jjt = jac @ jac.T  # kept while steps are rejected: only the damping changes
+        candidate = q.copy()  # the trial configuration, rewritten in place until a step is taken
         for it in range(iterations):
             if cost <= tol2:
                 return q, err, it, True
@@ -222,12 +233,14 @@ class PinocchioIK:
             if hit.any():  # one active-set pass: freeze the joints a full step would push past a limit
                 jf = jac * ~hit
                 trial = np.minimum(np.maximum(arm + jf.T @ posv(jf @ jf.T + damping * eye, err)[1], lo), hi)
-            candidate = q.copy()
             candidate[arm_q] = trial
-            new_jac, new_err = self._jacobian_error(candidate, target)
-            new_cost = float(new_err.dot(new_err))
+            kinematics(model, data, candidate)
+            new_err = log6(place(model, data, fid).actInv(target)).vector
+            new_cost = new_err.dot(new_err)
             if new_cost < cost:
-                q, jac, err, cost = candidate, new_jac, new_err, new_cost
+                q, err, cost = candidate, new_err, new_cost
+                candidate = q.copy()
+                jac = frame_jacobian(model, data, fid, local)[:, arm_v]
                 jjt = jac @ jac.T
                 damping = max(damping * 0.1, 1e-10)
                 rejected = 0
@@ -236,7 +249,7 @@ class PinocchioIK:
                 rejected += 1
                 if rejected >= stall:  # stuck (typically pressed against a limit): restart sooner
                     return q, err, it + 1, False
-        return q, err, iterations, cost <= tol2
+        return q, err, iterations, bool(cost <= tol2)
 
     def solve(self, target, seed, tolerance, max_restarts, time_budget, rng, accept=None) -> IKResult:
         table = _seed_table(self.robot, self.frame_id)  # built once per robot and frame, before the clock

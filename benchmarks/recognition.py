@@ -8,13 +8,17 @@ Rows (medians over repeats, all in this process):
 - scoring 100 test datasets x 5 methods from cached p(g|i) (seconds; target under 1 s);
 - recognising one photo-like 640 x 480 JPEG (decode, resize, CNN, affordance lookup,
   fusion) against the bare forward pass of an already decoded image (ratio; target at
-  most 1.2).
+  most 1.2);
+- ``lfo recognize --image FOLDER`` from the shell on 200 photo-like PNGs at the model's
+  input size, start-up included (images/s; target at least 100).
 """
 
 from __future__ import annotations
 
 import argparse
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -88,6 +92,16 @@ def main() -> None:
             full_t.append(time.perf_counter() - start)
         full, bare = statistics.median(full_t), statistics.median(bare_t)
 
+        folder = Path(tmp) / "folder"
+        folder.mkdir()
+        for i in range(200):
+            picture = Image.fromarray(rng.integers(0, 255, (size, size, 3), dtype=np.uint8))
+            picture.filter(ImageFilter.GaussianBlur(2)).save(folder / f"{i:03d}.png")
+        command = [str(Path(sys.executable).with_name("lfo")), "recognize", "--image", str(folder), "--json"]
+        run = lambda: subprocess.run(command, capture_output=True, check=True)  # noqa: E731
+        run()
+        folder_seconds = _median_seconds(run, 3)
+
     print(f"recognizer: {model.backbone} {size} px, {args.threads} threads; medians of {args.repeats}+ repeats")
     print(f"{'measure':58s} {'value':>12s}")
     print(f"{'CNN forward, batch 1 (images/s)':58s} {1 / forward_1:12.1f}")
@@ -96,6 +110,7 @@ def main() -> None:
     print(f"{'scoring 100 test sets x 5 methods, cached p(g|i) (s)':58s} {scoring:12.3f}")
     print(f"{'recognise one 640x480 JPEG (ms)':58s} {full * 1e3:12.1f}")
     print(f"{'  ratio to the bare batch-1 forward, interleaved (target <= 1.2)':58s} {full / bare:12.2f}")
+    print(f"{'lfo recognize on a folder of 200, start-up included (images/s)':58s} {200 / folder_seconds:12.1f}")
 
 
 if __name__ == "__main__":

@@ -67,7 +67,8 @@ def fuse_one(
     tax = db.taxonomy
     p_image = recognizer.to_taxonomy(p_model[None], tax)[0]
     flags = []
-    lacking = [g for g in tax.ids if g not in {tax.find(c) for c in recognizer.classes}]
+    known = {tax.find(c) for c in recognizer.classes}
+    lacking = [g for g in tax.ids if g not in known]
     reliable = evidence is None or bool(evidence[0] <= evidence[1])
     if not reliable:
         flags.append(FLAG_UNRELIABLE)

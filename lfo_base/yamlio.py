@@ -1,4 +1,4 @@
-"""Reading the YAML (and JSON) data files lfo ships and users edit."""
+"""Reading the YAML (and JSON) data files lfo ships and users edit, and writing YAML."""
 
 from __future__ import annotations
 

@@ -14,11 +14,7 @@ from lfo_base.errors import InputError, NotFoundError
 
 # libyaml's C loader and dumper when PyYAML has them (several times faster), else Python's.
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):
-    """Writes repeated values out in full: anchors and aliases (``&id001``) are not read by every tool."""
-
-    def ignore_aliases(self, data) -> bool:
-        return True
+_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # only for single strings (see _scalar): no aliases to avoid
 
 
 def read_user_text(path: str | Path, kind: str = "YAML", what: str | None = None) -> str:
@@ -127,8 +123,6 @@ def _block(value: Any) -> list[str]:
 
 _PLAIN = re.compile(r"[A-Za-z0-9_./][A-Za-z0-9_./()+ -]*")  # no indicator, no ': ' or ' #'
 _resolver = yaml.resolver.Resolver()
-
-
 _SPECIAL_FLOATS = {"inf": ".inf", "-inf": "-.inf", "nan": ".nan"}
 
 

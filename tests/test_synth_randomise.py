@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from lfo.synth.degrade import degrade
-from lfo.synth.randomise import kelvin_rgb
+from grasp_map.taxonomy import default_taxonomy
+from lfo.synth.randomise import OtherHand, kelvin_rgb
 from lfo.synth.run import build_plan, render_set
 from lfo.synth.sets import set_spec
 
@@ -42,6 +43,10 @@ def test_only_the_randomised_set_draws_and_its_draws_are_seeded(draws):
     assert 0.45 < np.mean([d.table_rgb is not None for d in draws]) < 0.75
     assert {len(d.clutter) for d in draws} == {0, 1, 2, 3, 4}
     assert 0.45 < np.mean([d.object_colours is not None for d in draws]) < 0.75
+    others = [d.other_hand for d in draws if d.other_hand is not None]
+    assert 0.15 < len(others) / len(draws) < 0.35
+    assert {o.grasp for o in others} <= set(default_taxonomy().ids) and len({o.grasp for o in others}) > 5
+    assert all(0.5 <= o.beside <= 1.0 and 0.0 <= o.closure <= 0.9 for o in others)
 
 
 def test_colour_temperature_runs_from_warm_to_cool():
@@ -123,9 +128,30 @@ def test_every_scene_draw_shows(renderer, draws):
         {"sleeve_rgb": (0.1, 0.1, 0.8)},
         {"lights": next(d for d in draws if len(d.lights) == 3).lights},
         {"shadows": True},
+        {"other_hand": OtherHand(beside=0.7, up=-0.2, grasp="large_diameter", closure=0.5)},
     ):
         assert np.abs(shot(**changes) - reference).mean() > 0.1, changes  # 0 where a draw does nothing
     assert scene.model.vis.global_.fovy == pytest.approx(base.fov_deg, abs=1e-5)
+
+
+def test_the_other_hand_is_a_left_hand_behind_the_grasp(renderer):
+    """Drawn on the left of the picture where neither the grasping hand nor the object is."""
+    item = synth_item("ycb-varied", "mug", "large_diameter")
+    spec = set_spec("ycb-varied")
+    quiet = _quiet(item.params.randomised, clutter=(), table_rgb=None, other_hand=None)
+
+    def shot(other):
+        params = replace(item.params, randomised=replace(quiet, other_hand=other))
+        return renderer.render(replace(item, params=params), spec).astype(int)
+
+    alone = shot(None)
+    grasp_pixels = renderer.scene.shown_mask()
+    both = shot(OtherHand(beside=0.7, up=-0.2, grasp="large_diameter", closure=0.5))
+    changed = np.abs(both - alone).sum(axis=-1) > 0
+    assert changed.mean() > 0.02  # the other hand shows
+    assert not (changed & grasp_pixels).any()  # and hides nothing of the grasp
+    columns = changed.sum(axis=0)
+    assert columns[: alone.shape[1] // 2].sum() > 3 * columns[alone.shape[1] // 2 :].sum()  # on the left
 
 
 def test_manifest_records_the_draws(tmp_path):

@@ -68,3 +68,7 @@ randomisation:
   jpeg: {p: 0.5, quality: [25, 90]}
   occluder: {p: 0.25, size: [0.1, 0.35]}
   left_hand: 0.5
+  # the other hand in view: how often, how far beside (to the left of) and above the
+  # grasping hand its look-at point is moved (fractions of the half width in view there),
+  # and how closed it is (0 open, 1 closed)
+  other_hand: {p: 0.25, beside: [0.5, 1.0], up: [-0.5, 0.3], closure: [0.0, 0.9]}

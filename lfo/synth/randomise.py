@@ -1,6 +1,6 @@
 """The domain randomisation of a randomised set: every draw of one image that the recogniser
 must learn to ignore (camera, lights, background, clutter, skin, sleeve, object look, sensor
-effects, which hand).
+effects, which hand, the other hand in view).
 
 The ranges are data (``randomisation`` in ``lfo/data/synth_sets.yaml``). The draws come from
 their own random stream, so a set's other parameters are those of the same image unrandomised.
@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 from functools import lru_cache
 
+from grasp_map.taxonomy import default_taxonomy
 from lfo.synth.textures import NAMES as TEXTURES
 from lfo_base.yamlio import load_package_yaml
 
@@ -39,6 +40,21 @@ class Clutter:
     size: tuple[float, float, float]
     rgb: tuple[float, float, float]
     texture: str
+
+
+@dataclass(frozen=True)
+class OtherHand:
+    """The demonstrator's other hand in view beside the grasping one: the MyoHand in a posture
+    of its own, rendered with the camera's look-at point moved ``beside`` to the grasping
+    hand's left and ``up`` up (fractions of the half width the view shows at the look-at
+    point), then mirrored (a left hand, on the left) and drawn behind the
+    grasping hand and the object. Its posture is ``closure`` of the way (0 open, 1 closed)
+    from the open to the closed posture of the hand map's ``grasp``."""
+
+    beside: float
+    up: float
+    grasp: str
+    closure: float
 
 
 @dataclass(frozen=True)
@@ -71,6 +87,7 @@ class Randomised:
     occluder: tuple[float, ...] | None  # (x0, y0, x1, y1) as image fractions, then rgb
     left: bool  # mirrored: a left hand
     noise_seed: int  # the sensor noise's own seed, so the image is the same whatever its split
+    other_hand: OtherHand | None = None
 
 
 @lru_cache(maxsize=1)
@@ -120,6 +137,13 @@ def _object_look(rng, r: dict, roles: tuple[str, ...]):
     return colours, textures, float(rng.choice(r["scales"]))
 
 
+def _other_hand(rng, r: dict) -> OtherHand | None:
+    if rng.random() >= r["p"]:
+        return None
+    grasp = str(rng.choice(list(default_taxonomy().ids)))
+    return OtherHand(_uniform(rng, r["beside"]), _uniform(rng, r["up"]), grasp, _uniform(rng, r["closure"]))
+
+
 def sample_randomised(rng, roles: tuple[str, ...]) -> Randomised:
     """One image's draws from the numpy Generator ``rng``; ``roles`` are the object's part roles."""
     r = ranges()
@@ -156,5 +180,6 @@ def sample_randomised(rng, roles: tuple[str, ...]) -> Randomised:
         jpeg_quality=int(rng.integers(jpeg["quality"][0], jpeg["quality"][1] + 1)) if rng.random() < jpeg["p"] else 0,
         occluder=occluder,
         left=bool(rng.random() < r["left_hand"]),
-        noise_seed=int(rng.integers(2**32)),  # drawn last: the draws above are as before it
+        noise_seed=int(rng.integers(2**32)),  # drawn after the draws above: they are as before it
+        other_hand=_other_hand(rng, r["other_hand"]),  # and so are they with the other hand after them
     )

@@ -95,6 +95,19 @@ class View:
     azimuth: float
     elevation: float
 
+    @property
+    def forward(self) -> np.ndarray:
+        """Unit vector from the camera to the look-at point (world)."""
+        az, el = math.radians(self.azimuth), math.radians(self.elevation)
+        return np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+
+    def screen_axes(self) -> tuple[np.ndarray, np.ndarray]:
+        """(right, up): the unit vectors of the image's x and y axes in the world."""
+        forward = self.forward
+        right = np.cross(forward, [0.0, 0.0, 1.0])
+        right /= np.linalg.norm(right) or 1.0
+        return right, np.cross(right, forward)
+
 
 @dataclass(frozen=True)
 class Lighting:
@@ -312,8 +325,7 @@ class HandScene:
         cam = self._camera
         cam.lookat[:] = view.lookat
         cam.distance, cam.azimuth, cam.elevation = view.distance, view.azimuth, view.elevation
-        az, el = math.radians(view.azimuth), math.radians(view.elevation)
-        forward = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+        forward = view.forward
         d.mocap_pos[self._back_mocap] = np.asarray(view.lookat) + forward * 0.6
         d.mocap_quat[self._back_mocap] = quaternion_wxyz(rotation_z_to(-forward))
         colour, tex = backdrop
@@ -324,13 +336,13 @@ class HandScene:
         m.vis.headlight.ambient[:] = np.asarray(lighting.tint) * lighting.ambient
         m.vis.headlight.diffuse[:] = 0.15
         m.vis.headlight.specular[:] = 0.05
-        self._randomise(randomised, view, forward)
+        self._randomise(randomised, view)
         mj.mj_kinematics(m, d)
         mj.mj_camlight(m, d)  # the lights' world directions: without them no light but the headlight shades
         self._renderer.update_scene(d, camera=cam, scene_option=self._option)
         return self._renderer.render()
 
-    def _randomise(self, r: Randomised | None, view: View, forward: np.ndarray) -> None:
+    def _randomise(self, r: Randomised | None, view: View) -> None:
         """Set (or, with ``r`` None, undo) the scene draws of a randomised image."""
         m = self.model
         m.vis.global_.fovy = r.fov_deg if r else DEFAULT_FOV_DEG
@@ -354,7 +366,7 @@ class HandScene:
             m.mat_texid[self._skin_mats, self._mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[r.skin_texture]
         if r.table_rgb is not None:
             self._place_table(r)
-        self._place_clutter(r, view, forward)
+        self._place_clutter(r, view)
 
     def _place_table(self, r: Randomised) -> None:
         """A level tabletop ``r.table_drop`` below the lowest point of the hand and the object."""
@@ -367,12 +379,11 @@ class HandScene:
         m.mat_rgba[self._table_mat] = [*r.table_rgb, 1.0]
         m.mat_texid[self._table_mat, self._mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[r.table_texture]
 
-    def _place_clutter(self, r: Randomised, view: View, forward: np.ndarray) -> None:
+    def _place_clutter(self, r: Randomised, view: View) -> None:
         """The background things, placed in the camera's frame beyond the look-at point."""
         m, mj = self.model, self._mj
-        right = np.cross(forward, [0.0, 0.0, 1.0])
-        right /= np.linalg.norm(right) or 1.0
-        up = np.cross(right, forward)
+        forward = view.forward
+        right, up = view.screen_axes()
         for geom, mat, thing in zip(self._clutter, self._clutter_mats, r.clutter, strict=False):
             beyond, across, high = thing.offset
             m.geom_type[geom] = getattr(mj.mjtGeom, f"mjGEOM_{thing.kind.upper()}")
@@ -382,6 +393,17 @@ class HandScene:
             m.geom_group[geom] = SHOWN_GROUP
             m.mat_rgba[mat] = [*thing.rgb, 1.0]
             m.mat_texid[mat, mj.mjtTextureRole.mjTEXROLE_RGB] = self._tex[thing.texture]
+
+    def shown_mask(self, *, hand_only: bool = False) -> np.ndarray:
+        """(size, size) bool: the pixels of the last render that show the hand's skin and,
+        unless ``hand_only``, the object (a segmentation render of the same scene)."""
+        self._renderer.enable_segmentation_rendering()
+        try:
+            seg = self._renderer.render()
+        finally:
+            self._renderer.disable_segmentation_rendering()
+        shown = self._skin if hand_only else np.concatenate([self._skin, self._slots])
+        return (seg[..., 1] == self._mj.mjtObj.mjOBJ_GEOM) & np.isin(seg[..., 0], shown)
 
     def close(self) -> None:
         self._renderer.close()

@@ -6,8 +6,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from lfo.synth.degrade import degrade
 from grasp_map.taxonomy import default_taxonomy
+from lfo.synth.degrade import degrade
 from lfo.synth.randomise import OtherHand, kelvin_rgb
 from lfo.synth.run import build_plan, render_set
 from lfo.synth.sets import set_spec

@@ -73,6 +73,24 @@ def test_an_exported_toy_model_round_trips(tmp_path):
         loaded.save(tmp_path / "back.pt")
 
 
+@pytest.mark.parametrize("backbone", ["mobilenet_v3_small", "efficientnet_b0"])
+def test_the_other_backbones_train_save_and_export(backbone, tmp_path):
+    """MobileNetV3 and EfficientNet: a fresh head, pooled features for the reliability checks,
+    the same answers from the checkpoint and from the ONNX export."""
+    from test_recognition import TrainConfig, train
+
+    config = TrainConfig(backbone=backbone, input_size=32, epochs=1, batch_size=16, seed=0, threads=2)
+    model = train(_toy_set(6, 32, 0), _toy_set(2, 32, 1), CLASSES, {g: 1 / 3 for g in CLASSES}, config, progress=False)
+    probe = _images(5, 32, 3)
+    features, logits = model.features_and_logits(probe)
+    assert logits.shape == (5, 3) and features.shape == (5, {"mobilenet_v3_small": 576, "efficientnet_b0": 1280}[backbone])
+    checkpoint = Recognizer.load(model.save(tmp_path / "m.pt"))
+    assert checkpoint.backbone == backbone
+    np.testing.assert_allclose(checkpoint.probabilities(probe), model.probabilities(probe), atol=1e-6)
+    exported = Recognizer.load(export_onnx(model, tmp_path / "m.onnx"))
+    assert np.abs(exported.probabilities(probe) - model.probabilities(probe)).max() < 1e-5
+
+
 def test_bad_onnx_files_get_one_line(tmp_path):
     foreign = tmp_path / "foreign.onnx"
     foreign.write_bytes(b"\x08\x07not really a model")

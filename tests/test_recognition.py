@@ -55,6 +55,34 @@ def test_training_is_deterministic_for_a_seed():
     assert np.array_equal(a.probabilities(probe), b.probabilities(probe))
 
 
+def test_a_frozen_backbone_trains_only_the_classifier(tmp_path):
+    from lfo.recognition.network import BACKBONES, build_network
+
+    heads = {"resnet18": {"fc"}, "mobilenet_v3_small": {"classifier.0", "classifier.3"}, "efficientnet_b0": {"classifier.1"}}
+    for backbone, head in heads.items():
+        net = build_network(backbone, 7, freeze_backbone=True)
+        trained = {name.rsplit(".", 1)[0] for name, p in net.named_parameters() if p.requires_grad}
+        assert trained == head, backbone
+        assert [m.out_features for m in net.modules() if hasattr(m, "out_features")][-1] == 7
+    assert set(heads) <= set(BACKBONES)
+
+
+def test_backbone_weights_from_a_file_keep_the_fresh_head(tmp_path):
+    import torch
+    import torchvision
+
+    from lfo.recognition.network import build_network
+
+    donor = torchvision.models.mobilenet_v3_small(weights=None)
+    torch.save(donor.state_dict(), tmp_path / "w.pt")
+    net = build_network("mobilenet_v3_small", 5, weights=tmp_path / "w.pt")
+    assert torch.equal(net.features[0][0].weight, donor.features[0][0].weight)
+    assert net.classifier[3].out_features == 5
+    with pytest.raises(InputError, match="do not fit mobilenet_v3_small"):
+        torch.save(torchvision.models.resnet18(weights=None).state_dict(), tmp_path / "r.pt")
+        build_network("mobilenet_v3_small", 5, weights=tmp_path / "r.pt")
+
+
 def test_checkpoint_round_trips_predictions(trained, tmp_path):
     probe = _toy_set(3, 32, 7).images
     path = trained.save(tmp_path / "m.pt")

@@ -15,7 +15,7 @@ def register(commands) -> None:
     p = commands.add_parser("train", help="train the grasp-type CNN on a labelled image set")
     p.add_argument("dataset", help="manifest.csv (lfo synth) or a folder in the sample code's layout")
     p.add_argument("-o", "--output", required=True, help="checkpoint file to write")
-    p.add_argument("--backbone", choices=BACKBONES, default="resnet18", help="ResNet depth (default resnet18)")
+    p.add_argument("--backbone", choices=BACKBONES, default="resnet18", help="torchvision network (default resnet18)")
     p.add_argument("--size", type=integer(32, 512), default=128, help="input size in pixels (default 128)")
     p.add_argument("--epochs", type=integer(1), default=30, help="at most this many epochs (default 30)")
     p.add_argument(

@@ -6,13 +6,14 @@ from pathlib import Path
 
 from lfo_base.errors import InputError, NotFoundError
 
-BACKBONES = ("resnet18", "resnet50", "resnet101")
+BACKBONES = ("resnet18", "resnet50", "resnet101", "mobilenet_v3_small", "mobilenet_v3_large", "efficientnet_b0")
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
 
 
 def build_network(backbone: str, n_classes: int, *, weights: str | Path | None = None, freeze_backbone: bool = False):
-    """A ResNet with a fresh ``n_classes`` head.
+    """A torchvision ``backbone`` whose last linear layer (:func:`head_name`) is a fresh one
+    with ``n_classes`` outputs.
 
     ``weights`` is a local state-dict file for the backbone (for example ImageNet weights a
     user has on disk); its classification layer is ignored. Nothing is downloaded.
@@ -24,6 +25,12 @@ def build_network(backbone: str, n_classes: int, *, weights: str | Path | None =
     if backbone not in BACKBONES:
         raise InputError(f"unknown backbone {backbone!r} (choose from {', '.join(BACKBONES)})")
     net = getattr(torchvision.models, backbone)(weights=None)
+    for module in net.modules():
+        if isinstance(module, torch.nn.BatchNorm2d):
+            # MobileNetV3's 0.01, set for ImageNet's million images an epoch, leaves the running
+            # statistics near their start for epochs on a few thousand: evaluation then answers
+            # one class whatever the image (measured: benchmarks/transfer.py, validation 0.17)
+            module.momentum = 0.1
     if weights is not None:
         path = Path(weights)
         if not path.is_file():
@@ -33,22 +40,42 @@ def build_network(backbone: str, n_classes: int, *, weights: str | Path | None =
         except Exception as err:  # torch raises many kinds for a bad file
             raise InputError(f"backbone weights {path}: not a torch state dict ({type(err).__name__})") from None
         state = state.get("state_dict", state) if isinstance(state, dict) else state
-        state = {k: v for k, v in state.items() if not k.startswith("fc.")}
+        head = head_name(net) + "."
+        state = {k: v for k, v in state.items() if not k.startswith(head)}
         missing, unexpected = net.load_state_dict(state, strict=False)
-        if unexpected or [m for m in missing if not m.startswith("fc.")]:
+        if unexpected or [m for m in missing if not m.startswith(head)]:
             raise InputError(f"backbone weights {path}: do not fit {backbone} ({len(unexpected)} unexpected keys)")
-    net.fc = torch.nn.Linear(net.fc.in_features, n_classes)
+    parent, _, last = head_name(net).rpartition(".")
+    owner = net.get_submodule(parent) if parent else net
+    setattr(owner, last, torch.nn.Linear(getattr(owner, last).in_features, n_classes))
     if freeze_backbone:
-        for name, param in net.named_parameters():
-            param.requires_grad = name.startswith("fc.")
+        freeze_all_but_head(net)
     return net
+
+
+def head_name(net) -> str:
+    """The module name of the network's last linear layer: ``fc`` of a ResNet,
+    ``classifier.3`` of a MobileNetV3, ``classifier.1`` of an EfficientNet."""
+    import torch
+
+    return [name for name, module in net.named_modules() if isinstance(module, torch.nn.Linear)][-1]
+
+
+def freeze_all_but_head(net) -> None:
+    """Only the classifier after the pooled features trains (a MobileNetV3's two layers)."""
+    head = "fc." if hasattr(net, "fc") else "classifier."
+    for name, param in net.named_parameters():
+        param.requires_grad = name.startswith(head)
 
 
 def pooled_and_logits(net, x):
     """(pooled backbone features (N, D), logits (N, C)) of a normalised (N, 3, H, W) batch:
-    torchvision's ResNet.forward, split at the pool (what the reliability checks read)."""
+    torchvision's forward, split at the global pool (what the reliability checks read)."""
     import torch
 
+    if not hasattr(net, "fc"):  # MobileNetV3 and EfficientNet: features, pool, classifier
+        pooled = torch.flatten(net.avgpool(net.features(x)), 1)
+        return pooled, net.classifier(pooled)
     x = net.maxpool(net.relu(net.bn1(net.conv1(x))))
     pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
     return pooled, net.fc(pooled)

@@ -3,7 +3,7 @@
 Checkpoint (``torch.save`` of a dict, written atomically)::
 
     format: "lfo-recognizer", version: 1
-    backbone: "resnet18" | "resnet50" | "resnet101"
+    backbone: one of lfo.recognition.network.BACKBONES ("resnet18", "mobilenet_v3_small", ...)
     classes: [canonical grasp ids, in output order]
     input_size: pixels of the square input; mean/std: per-channel normalisation (RGB in [0, 1])
     grasp_prior: {grasp id: p(g) of the training set}

@@ -15,7 +15,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from lfo.recognition import distributed
-from lfo.recognition.network import IMAGENET_MEAN, IMAGENET_STD, build_network
+from lfo.recognition.network import IMAGENET_MEAN, IMAGENET_STD, build_network, freeze_all_but_head
 from lfo.recognition.recognizer import Recognizer
 from lfo_base.errors import InputError
 
@@ -211,8 +211,10 @@ def train(
     draws = generator if not world.distributed else torch.Generator().manual_seed(config.seed + 7919 * (world.rank + 1))
     if init is not None:
         network = init.network
-        for name, param in network.named_parameters():
-            param.requires_grad = not config.freeze_backbone or name.startswith("fc.")
+        for param in network.parameters():
+            param.requires_grad = True
+        if config.freeze_backbone:
+            freeze_all_but_head(network)
         recognizer = Recognizer(
             network, init.classes, init.input_size, init.backbone, init.mean, init.std, dict(init.grasp_prior)
         )

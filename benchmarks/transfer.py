@@ -5,12 +5,15 @@ looks it never saw: ``ycb-mimic`` (other colours, textures, proportions; seed 52
 ``mimed-test`` (the hand alone under another light; seed 53). The training sets: ``ycb`` (one
 studio look) and ``ycb-varied`` (the same pairs, domain-randomised: lights, backgrounds,
 clutter, camera, skin, sleeves, object looks, sensor effects, left hands); ``A+B`` trains on
-both, half of ``--per-pair`` each (seeds 51 and 54), in one manifest. Small by default so
-that a comparison runs in minutes on 2 cores; the numbers rank sets and recipes, they are not
-the shipped model's.
+both, half of ``--per-pair`` each (seeds 51 and 54), in one manifest. Every option takes a
+comma-separated list and every combination is trained: set sizes (images per pair), input
+sizes, backbones, training sets and recipes; ``--plot`` draws the test accuracies against the
+set size. Small by default so that a comparison runs in minutes on 2 cores; the numbers rank
+sets and recipes, they are not the shipped model's.
 
     .venv/bin/python benchmarks/transfer.py [--per-pair 20] [--size 64] [--epochs 10]
-        [--train-sets ycb,ycb-varied,ycb+ycb-varied] [--augment paper,strong]
+        [--backbones resnet18] [--train-sets ycb,ycb-varied,ycb+ycb-varied]
+        [--augment paper,strong] [--plot transfer.png]
 """
 
 from __future__ import annotations
@@ -55,14 +58,45 @@ def _training_manifest(train_set: str, per_pair: int, size: int, root: Path) -> 
     return manifest
 
 
+def _ints(text: str) -> list[int]:
+    return [int(v) for v in text.split(",")]
+
+
+def _plot(rows, path: str) -> None:
+    """Accuracy on each test look against the training images per pair, a line per
+    (size, backbone, training set, recipe)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(TEST_SETS), figsize=(5 * len(TEST_SETS), 3.6), sharey=True)
+    lines: dict[tuple, list] = {}
+    for row in rows:
+        lines.setdefault(row[:2] + row[3:5], []).append(row)
+    for key, points in lines.items():
+        points.sort(key=lambda r: r[2])
+        for k, ax in enumerate(axes):
+            ax.plot([r[2] for r in points], [r[6 + 2 * k] for r in points], marker="o", label=" ".join(map(str, key)))
+    for ax, (name, _) in zip(axes, TEST_SETS, strict=True):
+        ax.set(title=f"CNN-only accuracy on {name}", xlabel="training images per pair", xscale="log")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("accuracy")
+    axes[-1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--per-pair", type=int, default=20)
-    parser.add_argument("--size", type=int, default=64)
+    parser.add_argument("--per-pair", type=_ints, default=[20], help="images per pair, e.g. 10,20,40")
+    parser.add_argument("--size", type=_ints, default=[64], help="input sizes in px, e.g. 64,128")
     parser.add_argument("--epochs", type=int, default=10)
+    parser.add_argument("--backbones", default="resnet18")
     parser.add_argument("--train-sets", default="ycb,ycb-varied,ycb+ycb-varied")
     parser.add_argument("--augment", default="paper,strong")
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--plot", help="write the accuracy against set size to this PNG")
     args = parser.parse_args()
 
     from lfo.recognition.network import torch_before_gl
@@ -75,27 +109,40 @@ def main() -> None:
 
     tax = default_taxonomy()
     rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        tests = {}
-        for name, seed in TEST_SETS:
-            render_set(name, 8, args.size, Path(tmp) / name, seed=seed, workers=2, progress=False)
-            tests[name] = scan_dataset(Path(tmp) / name / "manifest.csv", tax).items
-        for train_set in args.train_sets.split(","):
-            manifest = _training_manifest(train_set, args.per_pair, args.size, Path(tmp))
-            for recipe in args.augment.split(","):
-                config = TrainConfig(input_size=args.size, epochs=args.epochs, patience=3, seed=0, threads=args.threads, augment=recipe)
-                start = time.perf_counter()
-                model, _ = train_on_dataset(manifest, config, progress=False)
-                seconds = time.perf_counter() - start
-                scores = [s for name, _ in TEST_SETS for s in _scores(model, tests[name])]
-                rows.append((train_set, recipe, model.metrics["valid_accuracy"], *scores, seconds))
+    for size in args.size:
+        with tempfile.TemporaryDirectory() as tmp:
+            tests = {}
+            for name, seed in TEST_SETS:
+                render_set(name, 8, size, Path(tmp) / name, seed=seed, workers=2, progress=False)
+                tests[name] = scan_dataset(Path(tmp) / name / "manifest.csv", tax).items
+            for train_set in args.train_sets.split(","):
+                for per_pair in args.per_pair:
+                    manifest = _training_manifest(train_set, per_pair, size, Path(tmp))
+                    for backbone in args.backbones.split(","):
+                        for recipe in args.augment.split(","):
+                            config = TrainConfig(
+                                backbone=backbone, input_size=size, epochs=args.epochs, patience=3, seed=0,
+                                threads=args.threads, augment=recipe,
+                            )
+                            start = time.perf_counter()
+                            model, _ = train_on_dataset(manifest, config, progress=False)
+                            seconds = time.perf_counter() - start
+                            scores = [s for name, _ in TEST_SETS for s in _scores(model, tests[name])]
+                            row = (size, backbone, per_pair, train_set, recipe, model.metrics["valid_accuracy"], *scores, seconds)
+                            print("  " + " ".join(f"{v:.3f}" if isinstance(v, float) else str(v) for v in row), flush=True)
+                            rows.append(row)
     sizes = ", ".join(f"{len(tests[n])} {n}" for n, _ in TEST_SETS)
-    print(f"train: {args.per_pair} per pair, {args.size} px, at most {args.epochs} epochs; test: {sizes} images")
-    print("| training set | augmentation | validation | ycb-mimic | balanced | mimed-test | balanced | seconds |")
-    print("|---|---|---|---|---|---|---|---|")
-    for train_set, recipe, valid, acc, bal, macc, mbal, seconds in rows:
-        print(f"| {train_set} | {recipe} | {valid:.3f} | {acc:.3f} | {bal:.3f} | {macc:.3f} | {mbal:.3f} | {seconds:.0f} |")
-
+    print(f"train: at most {args.epochs} epochs; test: {sizes} images")
+    print("| px | backbone | per pair | training set | augmentation | validation | ycb-mimic | balanced | mimed-test | balanced | seconds |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for size, backbone, per_pair, train_set, recipe, valid, acc, bal, macc, mbal, seconds in rows:
+        print(
+            f"| {size} | {backbone} | {per_pair} | {train_set} | {recipe} | {valid:.3f} | {acc:.3f} | {bal:.3f} | "
+            f"{macc:.3f} | {mbal:.3f} | {seconds:.0f} |"
+        )
+    if args.plot:
+        _plot(rows, args.plot)
+        print(f"wrote {args.plot}")
 
 if __name__ == "__main__":
     main()

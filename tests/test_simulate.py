@@ -86,6 +86,34 @@ def test_a_heavy_pan_turning_out_of_the_jaws_is_refused_saying_so(teacher):
     assert reason.startswith("in physics, PICK: the object rose") and "deg in the hand" in reason
 
 
+def test_fingertips_pressing_on_a_thin_handle_are_refused_saying_so(teacher):
+    """The fork's handle is 6.5 mm high; the Allegro's 12 mm fingertip spheres reach its top,
+    not its sides: they push it down and across, never up."""
+    record = teacher.teach(None, "Pick up the fork", "ur5_allegro", default_scene(), grasp_type="prismatic_2_finger").record
+    assert not record.feasible
+    reason = record.rejected_candidates[0].reason
+    assert reason.startswith("in physics, PICK: the object rose") and "press on it from above" in reason, reason
+
+
+def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
+    """:func:`can_push_up` on contacts set by hand: a pinch across an object (normals level)
+    can lift it with friction 1; fingertips pressing down 50 deg from level cannot."""
+    import lfo.skill.simulate as simulate_module
+
+    def contacts(normals):
+        out = []
+        for n in map(np.asarray, normals):
+            tangents = np.linalg.svd(np.atleast_2d(n))[2][1:]  # two unit vectors across the normal
+            out.append(("tip", np.zeros(3), n / np.linalg.norm(n), *tangents))
+        return out
+
+    monkeypatch.setattr(simulate_module, "_hand_contacts", iter)
+    assert simulate_module.can_push_up(contacts([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]))
+    down = [[0.0, 0.64, -0.77], [0.0, -0.34, -0.94]]  # the fork's two fingertips, measured
+    assert not simulate_module.can_push_up(contacts(down))
+    assert not simulate_module.can_push_up(contacts([]))
+
+
 def test_flat_things_on_the_table_lift_a_spatula_by_its_handle_and_a_sponge_across_its_width(teacher):
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert spatula.feasible and spatula.skills[0].grip.startswith("handle"), spatula.skills[0].grip

@@ -331,6 +331,7 @@ class _Run:
         self.penetration, self.unexpected, self.deepest = 0.0, set(), ""
         self.start = physics.scene.pose
         self.quality: dict = {"contacts": 0, "links": [], "epsilon": 0.0}
+        self.pushes_up = False  # whether the contacts at the grasp can push the object up (:func:`can_push_up`)
         self.grasped = pin.SE3.Identity()  # the object in the tool frame once the hand has closed
         self.on_tick = None  # called after every servo tick (the frames' camera)
 
@@ -392,6 +393,7 @@ class _Run:
         if kind is Skill.GRASP:
             self._watch(0.2)
             self.quality = grasp_quality(p)
+            self.pushes_up = can_push_up(p)
             checks["contact_links"] = len(self.quality["links"])
             # how far closing the hand pushed the object: what a carry to a destination misses by
             checks["pushed_by_grasp_m"] = round(float(np.linalg.norm(p.object_pose().translation - self.start.translation)), 4)
@@ -420,6 +422,8 @@ class _Run:
                 problem = f"the object rose {rise * 1e3:.0f} mm, not {LIFT * 1e3:.0f}"
                 if turned > TURNED:
                     problem += f" (it turned {math.degrees(turned):.0f} deg in the hand)"
+                elif not self.pushes_up and self.quality["contacts"]:
+                    problem += " (the hand's contacts press on it from above: their friction cannot carry its weight)"
         if problem is None and drift > DROP:
             problem = f"the object slipped {drift * 1e3:.0f} mm in the hand"
         if problem is None and kind in (Skill.BRING, Skill.PLACE):
@@ -458,6 +462,31 @@ class _Run:
 LIFT_OFFSET = np.array([0.0, 0.0, 0.10])  # a brought object is held this far above the destination
 
 
+def _hand_contacts(physics: PhysicsScene):
+    """(link, contact position, normal, two tangents) of each contact between the hand's
+    contact links and the object now; the normal is the way the hand pushes the object
+    (MuJoCo's contact normal points from geom1 to geom2)."""
+    d = physics.data
+    for i in range(d.ncon):
+        contact = d.contact[i]
+        a, b = physics.owner[contact.geom1], physics.owner[contact.geom2]
+        link = b if a == OBJECT else a if b == OBJECT else None
+        if link not in physics.contact_links:
+            continue
+        frame = contact.frame.reshape(3, 3)
+        yield link, contact.pos.copy(), (-frame[0] if a == OBJECT else frame[0]), frame[1], frame[2]
+
+
+def _cone_edges(normal, t1, t2, edges: int) -> list[np.ndarray]:
+    """Unit forces along the edges of the friction cone of :data:`FRICTION` about ``normal``."""
+    out = []
+    for k in range(edges):
+        angle = 2 * math.pi * k / edges
+        force = normal + FRICTION * (math.cos(angle) * t1 + math.sin(angle) * t2)
+        out.append(force / np.linalg.norm(force))
+    return out
+
+
 def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
     """The grasp as it is in the simulation now: how many contact points the hand's contact
     links make with the object, which links, and the Ferrari-Canny epsilon, the radius of the
@@ -470,20 +499,11 @@ def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
     centre = d.xipos[physics.object_body]
     radius = max(float(np.max(physics.model.geom_rbound[physics.model.geom_bodyid == physics.object_body])), 1e-3)
     points, links, wrenches = 0, set(), []
-    for i in range(d.ncon):
-        contact = d.contact[i]
-        a, b = physics.owner[contact.geom1], physics.owner[contact.geom2]
-        link = b if a == OBJECT else a if b == OBJECT else None
-        if link not in physics.contact_links:
-            continue
-        points, frame = points + 1, contact.frame.reshape(3, 3)
+    for link, position, normal, t1, t2 in _hand_contacts(physics):
+        points += 1
         links.add(link)
-        normal = frame[0] if a == OBJECT else -frame[0]  # the force the hand puts on the object
-        for k in range(edges):
-            angle = 2 * math.pi * k / edges
-            force = normal + FRICTION * (math.cos(angle) * frame[1] + math.sin(angle) * frame[2])
-            force /= np.linalg.norm(force)
-            wrenches.append(np.concatenate([force, np.cross(contact.pos - centre, force) / radius]))
+        for force in _cone_edges(normal, t1, t2, edges):
+            wrenches.append(np.concatenate([force, np.cross(position - centre, force) / radius]))
     epsilon = 0.0
     if len(wrenches) > 6:
         try:
@@ -493,6 +513,19 @@ def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
         except QhullError:  # flat (all contacts in one plane): cannot resist every wrench
             epsilon = 0.0
     return {"contacts": points, "links": sorted(links), "epsilon": round(epsilon, 4)}
+
+
+def can_push_up(physics: PhysicsScene, edges: int = 8) -> bool:
+    """Whether the hand's contacts on the object now can, inside their friction cones, push it
+    straight up (what lifting it against its weight needs; torques aside). False for fingertips
+    that press on the object's top."""
+    from scipy.optimize import nnls
+
+    forces = [f for _, _, n, t1, t2 in _hand_contacts(physics) for f in _cone_edges(n, t1, t2, edges)]
+    if not forces:
+        return False
+    _, residual = nnls(np.asarray(forces).T, np.array([0.0, 0.0, 1.0]))
+    return residual < 1e-6
 
 
 def _hand_change(positions: np.ndarray, hand: np.ndarray) -> int | None:

@@ -231,6 +231,26 @@ def test_cli_train_and_recognize(tmp_path):
     assert r.returncode == 2 and "not an lfo checkpoint" in r.stderr and "Traceback" not in r.stderr
 
 
+def test_training_on_two_datasets_takes_the_images_of_both(tmp_path):
+    from lfo.recognition.train import train_on_dataset
+
+    labels = ["PowerSphere", "Tripod", "MediumWrap"]
+    roots = []
+    for n, name in ((4, "a"), (2, "b")):
+        root = tmp_path / name
+        toy = _toy_set(n, 32, n)
+        for split in ("train", "valid"):
+            for k, (image, label) in enumerate(zip(toy.images, toy.labels, strict=True)):
+                folder = root / split / labels[label]
+                folder.mkdir(parents=True, exist_ok=True)
+                Image.fromarray(image).save(folder / f"apple_{k}.png")
+        roots.append(root)
+    config = TrainConfig(input_size=32, epochs=1, batch_size=16, seed=0, threads=2)
+    model, skipped = train_on_dataset(roots, config, progress=False)
+    assert model.metrics["n_train"] == 12 + 6 and model.metrics["n_valid"] == 12 + 6 and not skipped
+    assert model.metrics["dataset"] == f"{roots[0]}, {roots[1]}"
+
+
 @pytest.mark.slow
 def test_training_under_torchrun_on_two_processes(tmp_path):
     """torchrun with 2 CPU processes (gloo): one checkpoint, written once, in the usual format."""

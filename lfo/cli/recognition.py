@@ -13,7 +13,10 @@ def register(commands) -> None:
     from lfo.recognition.network import BACKBONES
 
     p = commands.add_parser("train", help="train the grasp-type CNN on a labelled image set")
-    p.add_argument("dataset", help="manifest.csv (lfo synth) or a folder in the sample code's layout")
+    p.add_argument(
+        "dataset", nargs="+",
+        help="manifest.csv (lfo synth) or a folder in the sample code's layout; several are trained on together",
+    )
     p.add_argument("-o", "--output", required=True, help="checkpoint file to write")
     p.add_argument("--backbone", choices=BACKBONES, default="resnet18", help="torchvision network (default resnet18)")
     p.add_argument("--size", type=integer(32, 512), default=128, help="input size in pixels (default 128)")

@@ -316,15 +316,18 @@ def train(
 def train_on_dataset(
     dataset, config: TrainConfig, *, per_type: int | None = None, progress: bool = True, label: str = ""
 ) -> tuple[Recognizer, list[tuple[str, str]]]:
-    """Train on a labelled dataset (manifest or folders): its train/valid split (or a seeded
-    hold-out), at most ``per_type`` training images per grasp type. Returns the recognizer
-    and the files that could not be read."""
+    """Train on a labelled dataset (manifest or folders; a list of them: their images together):
+    its train/valid split (or a seeded hold-out), at most ``per_type`` training images per
+    grasp type. Returns the recognizer and the files that could not be read."""
     from grasp_map.taxonomy import default_taxonomy
     from lfo.datasets import scan_dataset
     from lfo.recognition.data import classes_of, per_type_subset, prior_of, train_valid
 
     tax = default_taxonomy()
-    train_items, valid_items = train_valid(scan_dataset(dataset, tax).items, seed=config.seed)
+    datasets = list(dataset) if isinstance(dataset, (list, tuple)) else [dataset]
+    dataset = ", ".join(str(d) for d in datasets)
+    items = [item for d in datasets for item in scan_dataset(d, tax).items]
+    train_items, valid_items = train_valid(items, seed=config.seed)
     if per_type is not None:
         train_items = per_type_subset(train_items, per_type, seed=config.seed)
     if not train_items:

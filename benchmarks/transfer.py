@@ -5,7 +5,7 @@ looks it never saw: ``ycb-mimic`` (other colours, textures, proportions; seed 52
 ``mimed-test`` (the hand alone under another light; seed 53). The training sets: ``ycb`` (one
 studio look) and ``ycb-varied`` (the same pairs, domain-randomised: lights, backgrounds,
 clutter, camera, skin, sleeves, object looks, sensor effects, left hands); ``A+B`` trains on
-both, half of ``--per-pair`` each (seeds 51 and 54), in one manifest. Every option takes a
+both, half of ``--per-pair`` each (seeds 51 and 54), together. Every option takes a
 comma-separated list and every combination is trained: set sizes (images per pair), input
 sizes, backbones, training sets and recipes; ``--plot`` draws the test accuracies against the
 set size. Small by default so that a comparison runs in minutes on 2 cores; the numbers rank
@@ -19,7 +19,6 @@ sets and recipes, they are not the shipped model's.
 from __future__ import annotations
 
 import argparse
-import csv
 import tempfile
 import time
 from pathlib import Path
@@ -39,23 +38,17 @@ def _scores(model, items) -> tuple[float, float]:
     return float(np.mean(answer == test.labels)), float(np.mean(recalls))
 
 
-def _training_manifest(train_set: str, per_pair: int, size: int, root: Path) -> Path:
-    """The manifest of ``train_set`` (``A+B``: both sets, ``per_pair`` split between them)."""
+def _training_manifests(train_set: str, per_pair: int, size: int, root: Path) -> list[Path]:
+    """The manifests of ``train_set`` (``A+B``: both sets, ``per_pair`` split between them)."""
     from lfo.synth.run import render_set
 
     names = train_set.split("+")
-    rows = []
+    manifests = []
     for k, name in enumerate(names):
         folder = root / f"train-{name}-{per_pair // len(names)}-{k}"
         render_set(name, per_pair // len(names), size, folder, seed=51 + 3 * k, workers=2, progress=False)
-        with open(folder / "manifest.csv", newline="") as f:
-            rows += [{"path": f"{folder.name}/{r['path']}", "object": r["object"], "grasp": r["grasp"], "split": r["split"]} for r in csv.DictReader(f)]
-    manifest = root / f"train-{train_set}.csv"
-    with open(manifest, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=["path", "object", "grasp", "split"])
-        writer.writeheader()
-        writer.writerows(rows)
-    return manifest
+        manifests.append(folder / "manifest.csv")
+    return manifests
 
 
 def _ints(text: str) -> list[int]:
@@ -117,7 +110,7 @@ def main() -> None:
                 tests[name] = scan_dataset(Path(tmp) / name / "manifest.csv", tax).items
             for train_set in args.train_sets.split(","):
                 for per_pair in args.per_pair:
-                    manifest = _training_manifest(train_set, per_pair, size, Path(tmp))
+                    manifests = _training_manifests(train_set, per_pair, size, Path(tmp))
                     for backbone in args.backbones.split(","):
                         for recipe in args.augment.split(","):
                             config = TrainConfig(
@@ -125,7 +118,7 @@ def main() -> None:
                                 threads=args.threads, augment=recipe,
                             )
                             start = time.perf_counter()
-                            model, _ = train_on_dataset(manifest, config, progress=False)
+                            model, _ = train_on_dataset(manifests, config, progress=False)
                             seconds = time.perf_counter() - start
                             scores = [s for name, _ in TEST_SETS for s in _scores(model, tests[name])]
                             row = (size, backbone, per_pair, train_set, recipe, model.metrics["valid_accuracy"], *scores, seconds)

@@ -75,10 +75,11 @@ def test_synth_killed_at_several_moments_resumes_to_the_same_images(tmp_path):
     assert kills == 3
     done_before = len(_pngs(out))
     (out / "train" / ".left_by_a_kill.png.x1.tmp").write_bytes(b"\x89PNG half")
+    left = len(list(out.rglob(".*.tmp")))  # the one above, and any a kill cut mid-write
     report = _finish(*SYNTH, "--out", str(out))
     rows = (out / "manifest.csv").read_text().splitlines()[1:]
     assert len(rows) == 106 == len(_pngs(out))
-    assert f"({106 - done_before} rendered, {done_before} already there, 1 unfinished files" in report
+    assert f"({106 - done_before} rendered, {done_before} already there, {left} unfinished files" in report
     assert not list(out.rglob(".*.tmp"))
     straight = tmp_path / "straight"
     _finish(*SYNTH, "--out", str(straight))

@@ -52,30 +52,28 @@ class GraspRenderer:
         else:
             self.scene.show_object(None)
         grip_centre = placed.act(np.asarray(grip.center, dtype=float))
-        view = _view(frame, grip_centre, p)
-        image = self.scene.render(view, _lighting(p), p.skin_rgb, (p.backdrop_rgb, p.backdrop_texture), r)
+        view, lighting, backdrop = _view(frame, grip_centre, p), _lighting(p), (p.backdrop_rgb, p.backdrop_texture)
+        image = self.scene.render(view, lighting, p.skin_rgb, backdrop, r)
         if r is None:
             return image
         if r.other_hand is not None:
-            image = self._with_other_hand(image, view, p)
+            image = self._with_other_hand(image, view, lighting, backdrop, p)
         return degrade(image, r)
 
-    def _with_other_hand(self, image: np.ndarray, view: View, p) -> np.ndarray:
-        """``image`` with the other hand of ``p.randomised`` drawn behind the grasping hand and
-        the object (see :class:`lfo.synth.randomise.OtherHand`)."""
+    def _with_other_hand(self, image: np.ndarray, view: View, lighting: Lighting, backdrop, p) -> np.ndarray:
+        """``image`` (rendered with ``view``, ``lighting`` and ``backdrop``) with the other hand
+        of ``p.randomised`` drawn behind the grasping hand and the object (see
+        :class:`lfo.synth.randomise.OtherHand`)."""
         scene, other = self.scene, p.randomised.other_hand
         in_front = scene.shown_mask()
-        grasp = self.hand_map[other.grasp] if other.grasp in self.hand_map.grasps else None
-        posture = {} if grasp is None else {
-            j: (1 - other.closure) * grasp.pregrasp[j] + other.closure * grasp.grasp[j] for j in grasp.grasp
-        }
+        grasp = self.hand_map[other.grasp]
+        posture = {j: (1 - other.closure) * grasp.pregrasp[j] + other.closure * grasp.grasp[j] for j in grasp.grasp}
         scene.pose(scene.clamp({**posture, **p.wrist}))
         scene.show_object(None)
         right, up = view.screen_axes()
         half_width = view.distance * math.tan(math.radians(p.randomised.fov_deg / 2))  # m, at the look-at point
         shift = half_width * (up * other.up - right * other.beside)
-        moved = replace(view, lookat=np.asarray(view.lookat) + shift)
-        hand = scene.render(moved, _lighting(p), p.skin_rgb, (p.backdrop_rgb, p.backdrop_texture), p.randomised)
+        hand = scene.render(replace(view, lookat=np.asarray(view.lookat) + shift), lighting, p.skin_rgb, backdrop, p.randomised)
         behind = scene.shown_mask(hand_only=True)[:, ::-1] & ~in_front
         out = image.copy()
         out[behind] = hand[:, ::-1][behind]

@@ -210,7 +210,7 @@ class _Starts:
         self.lo, self.hi = robot.lower[chain.q_index], robot.upper[chain.q_index]
         self.seed = seed
         self.table = _seed_table(robot, fid)
-        self.keys = _table_keys(self.table, target_R, target_p)
+        self.keys = self.table.keys(target_R, target_p)
         column = {int(i): c for c, i in enumerate(robot.arm_q)}
         self.arm = self.table.arm[:, [column[i] for i in chain.q_index]]  # (table size, n)
         self.index = np.zeros((len(target_p), self.table.K), dtype=int)  # table rows, nearest first
@@ -256,15 +256,6 @@ def _checked_targets(targets) -> tuple[np.ndarray, np.ndarray]:
             raise InputError(f"target {bad}: {str(err).removeprefix('target: ')}") from None
         raise InputError(f"target {bad}: not a proper pose (a rotation off orthonormal by more than 1e-9?)")
     return R, p
-
-
-def _table_keys(table, target_R, target_p) -> np.ndarray:
-    """(N, 7) the seed table's keys of the target poses: position, weighted quaternion."""
-    from scipy.spatial.transform import Rotation
-
-    quaternions = Rotation.from_matrix(target_R).as_quat()  # x, y, z, w, as the table's keys
-    quaternions *= np.where(quaternions[:, 3:] < 0, -1.0, 1.0)
-    return np.concatenate([target_p, table.ROTATION_WEIGHT * quaternions], axis=1)
 
 
 def _rounds(chain, q, target_R, target_p, lo, hi, tolerance, polish: bool = False):

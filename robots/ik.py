@@ -331,10 +331,20 @@ class _SeedTable:
         return arm, keys
 
     def _key(self, p, R):
+        """(7,) the table's key of one pose: position (m), then the weighted quaternion."""
         quaternion = pin.Quaternion(R).coeffs()  # x, y, z, w; of the two signs, the one with w >= 0
         if quaternion[3] < 0:
             quaternion = -quaternion
         return np.concatenate([p, self.ROTATION_WEIGHT * quaternion])
+
+    def keys(self, R: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """(N, 7) the keys of N poses, (N, 3, 3) rotations and (N, 3) positions, as :meth:`_key`
+        makes one (vectorised: SciPy's Rotation gives the same x, y, z, w quaternions)."""
+        from scipy.spatial.transform import Rotation
+
+        quaternions = Rotation.from_matrix(R).as_quat()
+        quaternions *= np.where(quaternions[:, 3:] < 0, -1.0, 1.0)
+        return np.concatenate([p, self.ROTATION_WEIGHT * quaternions], axis=1)
 
     def nearest_rows(self, p, R, k: int) -> np.ndarray:
         """(k,) rows of the table whose poses are nearest (p, R), nearest first."""

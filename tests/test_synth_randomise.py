@@ -154,6 +154,22 @@ def test_the_other_hand_is_a_left_hand_behind_the_grasp(renderer):
     assert columns[: alone.shape[1] // 2].sum() > 3 * columns[alone.shape[1] // 2 :].sum()  # on the left
 
 
+def test_the_no_hand_sets_draw_the_same_scenes_without_the_hand(renderer):
+    """What the no-hand head learns from: the randomised scene, the object or nothing, no skin."""
+    item = synth_item("ycb-varied", "mug", "large_diameter")
+    quiet = replace(item, params=replace(item.params, randomised=_quiet(item.params.randomised, other_hand=None)))
+    with_hand = renderer.render(quiet, set_spec("ycb-varied")).astype(int)
+    assert renderer.scene.shown_mask(hand_only=True).mean() > 0.05
+    object_only = renderer.render(quiet, set_spec("no-hand")).astype(int)
+    assert not renderer.scene.shown_mask(hand_only=True).any() and renderer.scene.shown_mask().mean() > 0.01
+    empty = renderer.render(quiet, set_spec("no-hand-empty")).astype(int)
+    assert not renderer.scene.shown_mask().any()
+    changed = np.abs(with_hand - object_only).sum(axis=-1) > 0
+    assert 0.05 < changed.mean() < 0.9  # the hand's pixels, not the whole picture
+    assert (np.abs(object_only - empty).sum(axis=-1) > 0).mean() > 0.01  # the object's
+    assert with_hand.shape == object_only.shape == empty.shape
+
+
 def test_manifest_records_the_draws(tmp_path):
     out = tmp_path / "varied"
     render_set("ycb-varied", 1, 32, out, seed=5, progress=False)

@@ -7,6 +7,8 @@
 #                 with fewer than min_grasp_types plausible types are then left out too
 #   randomise     true: also draw everything of `randomisation` below for every image
 #                 (a domain-randomised set, for training that transfers to other looks)
+#   hand          false: the same scenes without the hand (default true); lfo calibrate
+#                 --no-hand learns from them to tell an image with no hand in it
 format: lfo-synth-sets
 version: 1
 sets:
@@ -20,6 +22,20 @@ sets:
     look: ycb
     lighting: studio
     splits: {train: 0.8, valid: 0.2}
+    randomise: true
+  no-hand:
+    object: true
+    hand: false
+    look: ycb
+    lighting: studio
+    splits: {train: 1.0}
+    randomise: true
+  no-hand-empty:
+    object: false
+    hand: false
+    look: ycb
+    lighting: studio
+    splits: {train: 1.0}
     randomise: true
   ycb-mimic:
     object: true

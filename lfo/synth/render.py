@@ -53,10 +53,10 @@ class GraspRenderer:
             self.scene.show_object(None)
         grip_centre = placed.act(np.asarray(grip.center, dtype=float))
         view, lighting, backdrop = _view(frame, grip_centre, p), _lighting(p), (p.backdrop_rgb, p.backdrop_texture)
-        image = self.scene.render(view, lighting, p.skin_rgb, backdrop, r)
+        image = self.scene.render(view, lighting, p.skin_rgb, backdrop, r, hand=spec.hand)
         if r is None:
             return image
-        if r.other_hand is not None:
+        if r.other_hand is not None and spec.hand:
             image = self._with_other_hand(image, view, lighting, backdrop, p)
         return degrade(image, r)
 

@@ -313,9 +313,12 @@ class HandScene:
         skin: tuple[float, float, float],
         backdrop: tuple[tuple[float, float, float], str],
         randomised: Randomised | None = None,
+        *,
+        hand: bool = True,
     ) -> np.ndarray:
         """(size, size, 3) uint8 image of the current posture and object, with the scene draws of
-        ``randomised`` where given (the camera effects are :func:`lfo.synth.degrade.degrade`'s)."""
+        ``randomised`` where given (the camera effects are :func:`lfo.synth.degrade.degrade`'s);
+        without ``hand`` the hand is left out of the picture (it still places the table)."""
         mj, m, d = self._mj, self.model, self.data
         if randomised is not None:
             skin = tuple(min(1.0, max(0.0, s + j)) for s, j in zip(skin, randomised.skin_jitter, strict=True))
@@ -339,6 +342,7 @@ class HandScene:
         self._randomise(randomised, view)
         mj.mj_kinematics(m, d)
         mj.mj_camlight(m, d)  # the lights' world directions: without them no light but the headlight shades
+        self._option.geomgroup[SKIN_GROUP] = int(hand)
         self._renderer.update_scene(d, camera=cam, scene_option=self._option)
         return self._renderer.render()
 

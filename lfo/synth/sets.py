@@ -19,7 +19,7 @@ from lfo_base.yamlio import load_package_yaml
 if TYPE_CHECKING:  # numpy comes with it: ``lfo --help`` builds its parser from this module
     from lfo.synth.randomise import Randomised
 
-SET_NAMES = ("ycb", "ycb-varied", "ycb-mimic", "mimed-train", "mimed-test")
+SET_NAMES = ("ycb", "ycb-varied", "ycb-mimic", "mimed-train", "mimed-test", "no-hand", "no-hand-empty")
 BACKDROP_TEXTURES = ("plain", "plain", "noise", "grain")
 # Skin tones (rgb) from light to dark; each image mixes two neighbours.
 SKIN_TONES = ((0.96, 0.80, 0.69), (0.89, 0.68, 0.54), (0.78, 0.57, 0.44), (0.60, 0.42, 0.30), (0.40, 0.27, 0.19))
@@ -36,6 +36,7 @@ class SetSpec:
     exclude_grasps: tuple[str, ...] = ()
     min_grasp_types: int = 1
     randomise: bool = False  # every image also draws a :class:`Randomised`
+    hand: bool = True  # False: the scene without the hand (what a no-hand check learns from)
 
 
 @dataclass(frozen=True)
@@ -124,6 +125,7 @@ def set_spec(name: str) -> SetSpec:
         exclude_grasps=tuple(raw.get("exclude_grasps", ())),
         min_grasp_types=int(raw.get("min_grasp_types", 1)),
         randomise=bool(raw.get("randomise", False)),
+        hand=bool(raw.get("hand", True)),
     )
 
 

@@ -32,19 +32,28 @@ fuzz: $(STAMP)
 	FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) HYPOTHESIS_PROFILE=fuzz $(BIN)/python -m pytest tests/test_fuzz.py --hypothesis-show-statistics -q
 
 # The shipped default model (lfo/models/default.pt and its ONNX export default.onnx): render the
-# ycb set, train on it, calibrate it, export it.
+# ycb set and the randomised ycb-varied set, train on both, calibrate, export.
 model: $(STAMP)
 	$(BIN)/lfo synth --set ycb --per-pair 60 --size 128 --seed 0 --out data/ycb_128px_60 --quiet
-	$(BIN)/lfo train data/ycb_128px_60/manifest.csv -o lfo/models/default.pt --size 128 --seed 0 --threads 2 --half
+	$(BIN)/lfo synth --set ycb-varied --per-pair 30 --size 128 --seed 0 --out data/ycb-varied_128px_30 --quiet
+	$(BIN)/lfo train data/ycb_128px_60/manifest.csv data/ycb-varied_128px_30/manifest.csv \
+		-o lfo/models/default.pt --size 128 --seed 0 --threads 2 --half
 	$(MAKE) calibrate
 
-# Its calibration (a minute): temperature and out-of-distribution threshold on a held-out look
-# (ycb-mimic, seed 12), feature statistics on the training look; then the ONNX export.
+# Its calibration (three minutes): temperature and out-of-distribution threshold on held-out
+# renders (ycb-mimic and ycb-varied, seed 12), feature statistics on the two training looks,
+# the left/right head, and the no-hand head on renders of the randomised scenes without the
+# hand (seeds 50 and 51); then the ONNX export.
 calibrate: $(STAMP)
 	$(BIN)/lfo synth --set ycb --per-pair 60 --size 128 --seed 0 --out data/ycb_128px_60 --quiet
+	$(BIN)/lfo synth --set ycb-varied --per-pair 30 --size 128 --seed 0 --out data/ycb-varied_128px_30 --quiet
 	$(BIN)/lfo synth --set ycb-mimic --per-pair 12 --size 128 --seed 12 --out data/ycb-mimic_128px_12 --quiet
-	$(BIN)/lfo calibrate lfo/models/default.pt --fit data/ycb_128px_60/manifest.csv \
-		--heldout data/ycb-mimic_128px_12/manifest.csv --threads 2 --quiet
+	$(BIN)/lfo synth --set ycb-varied --per-pair 12 --size 128 --seed 12 --out data/ycb-varied_128px_12 --quiet
+	$(BIN)/lfo synth --set no-hand --per-pair 8 --size 128 --seed 50 --out data/no-hand_128px_8 --quiet
+	$(BIN)/lfo synth --set no-hand-empty --per-pair 8 --size 128 --seed 51 --out data/no-hand-empty_128px_8 --quiet
+	$(BIN)/lfo calibrate lfo/models/default.pt --fit data/ycb_128px_60/manifest.csv data/ycb-varied_128px_30/manifest.csv \
+		--heldout data/ycb-mimic_128px_12/manifest.csv data/ycb-varied_128px_12/manifest.csv \
+		--no-hand data/no-hand_128px_8/manifest.csv data/no-hand-empty_128px_8/manifest.csv --threads 2 --quiet
 	$(BIN)/lfo onnx lfo/models/default.pt -o lfo/models/default.onnx
 
 clean:

@@ -1,12 +1,14 @@
 """How sure the recognizer is, measured on images it was not calibrated on.
 
-Renders (seeded) a training-look set (``ycb``) and a held-out-look test set (``ycb-mimic``,
-another seed than the calibration's), generates no-hand images (plain colours, noise,
-gradients, stripes), and reports for the model:
+Renders (seeded) test sets of the two training looks (``ycb``, ``ycb-varied``) and of the
+held-out look (``ycb-mimic``), at another seed than training's and calibration's, renders the same randomised scenes without the hand (``no-hand``: the object alone;
+``no-hand-empty``: nothing), generates no-hand images (plain colours, noise, gradients,
+stripes), and reports for the model:
 
 - the share of each set flagged ``image_unreliable`` (out-of-distribution score above the
   model's threshold), and the sample photo's score;
-- accuracy and expected calibration error (ECE) of p(g|i), raw and calibrated;
+- accuracy and expected calibration error (ECE) of p(g|i), raw and calibrated; the accuracy
+  on the images kept and on those flagged (a check worth having flags the wrong ones);
 - top-1 of the shipped database's varied affordance fused with p(g|i), as ``lfo recognize``
   answers: without the reliability check, and with it (unreliable images answered by the
   affordance alone).
@@ -66,23 +68,31 @@ def main() -> None:
         raise SystemExit(f"{model.source}: no calibration (run lfo calibrate)")
     db = AffordanceDB.shipped()
     tax = db.taxonomy
-    print(f"model {model.source}: temperature {model.calibration.temperature:.3f}, threshold {model.calibration.threshold:.1f}")
+    print(f"model {model.source}: temperature {model.calibration.temperature:.3f}, threshold {model.calibration.threshold:.3f}")
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for look in ("ycb", "ycb-mimic"):
+        for look in ("ycb", "ycb-varied", "ycb-mimic"):
             folder = Path(tmp) / look
             render_set(look, args.per_pair, model.input_size, folder, seed=args.seed, workers=2, progress=False)
             items = scan_dataset(folder / "manifest.csv", tax).items
             data = load_set(items, model.classes, model.input_size, progress=False)
             objects = [i.object for i in items if i.grasp in model.classes]
             rows.append(_measure(look, model, data, objects, db, fuse_one, softmax, expected_calibration_error))
+        empty_rows = []
+        for look in ("no-hand", "no-hand-empty"):  # rendered scenes without the hand
+            folder = Path(tmp) / look
+            render_set(look, args.per_pair, model.input_size, folder, seed=args.seed, workers=2, progress=False)
+            images = load_set(scan_dataset(folder / "manifest.csv", tax).items, model.classes, model.input_size, progress=False).images
+            empty_rows.append((look, len(images), float(np.mean(~model.assess(images).reliable))))
     no_hand = no_hand_images(model.input_size, args.seed)
     evidence = model.assess(no_hand)
-    print(f"\n{'set':12s} {'images':>6s} {'flagged':>8s} {'acc raw':>8s} {'ECE raw':>8s} {'ECE cal':>8s} "
-          f"{'fused, no check':>16s} {'fused, checked':>15s}")
+    print(f"\n{'set':12s} {'images':>6s} {'flagged':>8s} {'acc raw':>8s} {'kept':>6s} {'flagged':>8s} {'ECE raw':>8s} "
+          f"{'ECE cal':>8s} {'fused, no check':>16s} {'fused, checked':>15s}")
     for r in rows:
-        print(f"{r['set']:12s} {r['n']:6d} {r['flagged']:8.3f} {r['acc']:8.3f} {r['ece_raw']:8.3f} {r['ece_cal']:8.3f} "
-              f"{r['fused']:16.3f} {r['checked']:15.3f}")
+        print(f"{r['set']:12s} {r['n']:6d} {r['flagged']:8.3f} {r['acc']:8.3f} {r['acc_kept']:6.3f} {r['acc_flagged']:8.3f} "
+              f"{r['ece_raw']:8.3f} {r['ece_cal']:8.3f} {r['fused']:16.3f} {r['checked']:15.3f}")
+    for look, n, flagged in empty_rows:
+        print(f"{look:12s} {n:6d} {flagged:8.3f}")
     print(f"{'no hand':12s} {len(no_hand):6d} {np.mean(~evidence.reliable):8.3f}")
     kinds = ("plain colours", "noise", "gradients", "stripes")
     print("  no hand, flagged per kind: " + ", ".join(
@@ -91,26 +101,29 @@ def main() -> None:
     if photo.is_file():
         e = model.assess(load_image(photo, model.input_size))
         top = model.classes[int(e.p[0].argmax())]
-        print(f"photo {photo.name}: score {e.scores[0]:.1f} ({'flagged' if not e.reliable[0] else 'not flagged'}), "
+        no_hand = "" if e.p_no_hand is None else f", p(no hand) {e.p_no_hand[0]:.2f}"
+        print(f"photo {photo.name}: score {e.scores[0]:.3f}{no_hand} ({'flagged' if not e.reliable[0] else 'not flagged'}), "
               f"CNN top-1 {top} (p = {e.p[0].max():.2f})")
 
 
 def _measure(look, model, data, objects, db, fuse_one, softmax, ece) -> dict:
     features, logits = model.features_and_logits(data.images)
-    c = model.calibration
-    scores = c.scores(features)
-    raw, calibrated = softmax(logits), softmax(logits, c.temperature)
+    evidence = model.assess(data.images)
+    raw, calibrated = softmax(logits), evidence.p
     truth = [model.classes[y] for y in data.labels]
     fused = [fuse_one(model, p, db, o, "varied", "").grasp_type for p, o in zip(raw, objects, strict=True)]
     checked = [
-        fuse_one(model, p, db, o, "varied", "", (s, c.threshold)).grasp_type
-        for p, o, s in zip(calibrated, objects, scores, strict=True)
+        fuse_one(model, p, db, o, "varied", "", check).grasp_type
+        for p, o, check in zip(calibrated, objects, evidence.checks(), strict=True)
     ]
+    right, flagged = raw.argmax(1) == data.labels, ~evidence.reliable
     return {
         "set": look,
         "n": len(truth),
-        "flagged": float(np.mean(scores > c.threshold)),
-        "acc": float(np.mean(raw.argmax(1) == data.labels)),
+        "flagged": float(np.mean(flagged)),
+        "acc": float(np.mean(right)),
+        "acc_kept": float(np.mean(right[~flagged])) if (~flagged).any() else float("nan"),
+        "acc_flagged": float(np.mean(right[flagged])) if flagged.any() else float("nan"),
         "ece_raw": ece(raw, data.labels),
         "ece_cal": ece(calibrated, data.labels),
         "fused": float(np.mean([a == b for a, b in zip(fused, truth, strict=True)])),

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from test_recognition import CLASSES, _toy_set
 
+from lfo.recognition.network import pooled_width
 from lfo.recognition.portable import export_onnx
 from lfo.recognition.recognizer import Recognizer
 from lfo_base.errors import InputError
@@ -34,7 +35,8 @@ def test_the_shipped_export_is_of_the_shipped_checkpoint(shipped):
     assert onnx.engine.info["checkpoint_sha256"] == hashlib.sha256(checkpoint).hexdigest(), "run make model (or lfo onnx)"
     assert onnx.classes == torch.classes and onnx.grasp_prior == torch.grasp_prior
     assert onnx.calibration.threshold == torch.calibration.threshold
-    assert np.allclose(onnx.calibration.precision, torch.calibration.precision, rtol=0, atol=0)
+    for a, b in zip(onnx.calibration.densities, torch.calibration.densities, strict=True):
+        assert np.allclose(a.precision, b.precision, rtol=0, atol=0) and a.scale == b.scale
 
 
 def test_the_onnx_session_takes_its_threads_from_omp_num_threads(monkeypatch):
@@ -83,7 +85,8 @@ def test_the_other_backbones_train_save_and_export(backbone, tmp_path):
     model = train(_toy_set(6, 32, 0), _toy_set(2, 32, 1), CLASSES, {g: 1 / 3 for g in CLASSES}, config, progress=False)
     probe = _images(5, 32, 3)
     features, logits = model.features_and_logits(probe)
-    assert logits.shape == (5, 3) and features.shape == (5, {"mobilenet_v3_small": 576, "efficientnet_b0": 1280}[backbone])
+    width = {"mobilenet_v3_small": 576, "efficientnet_b0": 1280}[backbone]
+    assert logits.shape == (5, 3) and pooled_width(model.network) == width and features.shape[1] > width
     checkpoint = Recognizer.load(model.save(tmp_path / "m.pt"))
     assert checkpoint.backbone == backbone
     np.testing.assert_allclose(checkpoint.probabilities(probe), model.probabilities(probe), atol=1e-6)

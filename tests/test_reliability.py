@@ -50,9 +50,53 @@ def test_mahalanobis_threshold_flags_one_percent_of_the_held_out_look_and_far_po
     held_x = centres[held_y] + rng.normal(size=(2000, 8))
     logits = np.eye(3)[held_y] * 3.0 + rng.normal(size=(2000, 3))
     c = fit_calibration(fit_x, fit_y, held_x, logits, held_y, n_classes=4)  # class 3 has no images
-    assert np.isnan(c.means[3]).all() and c.info["heldout_flagged"] == pytest.approx(0.01, abs=0.002)
+    assert np.isnan(c.densities[0].means[3]).all() and c.info["heldout_flagged"] == pytest.approx(0.01, abs=0.002)
     far = centres[:1] + 8.0
     assert c.scores(far)[0] > c.threshold > c.scores(centres)[0]
+
+
+def test_each_depth_has_its_density_and_a_point_strange_at_one_depth_is_flagged():
+    """Two column blocks: the score is the larger of their distances, each scaled to its
+    held-out quantile, so a point ordinary in one block and far in the other is flagged."""
+    rng = np.random.default_rng(3)
+    centres = rng.normal(0.0, 5.0, (3, 6))
+    fit_y, held_y = rng.integers(0, 3, 3000), rng.integers(0, 3, 2000)
+    fit_x = centres[fit_y] + rng.normal(size=(3000, 6)) * np.r_[np.ones(3), 10 * np.ones(3)]
+    held_x = centres[held_y] + rng.normal(size=(2000, 6)) * np.r_[np.ones(3), 10 * np.ones(3)]
+    logits = np.eye(3)[held_y] * 3.0 + rng.normal(size=(2000, 3))
+    c = fit_calibration(fit_x, fit_y, held_x, logits, held_y, n_classes=3, blocks=((0, 3), (3, 6)))
+    assert [(d.start, d.stop) for d in c.densities] == [(0, 3), (3, 6)]
+    assert c.info["heldout_flagged"] == pytest.approx(0.01, abs=0.002) and 1.0 <= c.threshold < 1.5
+    strange_first, strange_second = centres[:1].copy(), centres[:1].copy()
+    strange_first[0, :3] += 6.0  # 6 standard deviations in the first block
+    strange_second[0, 3:] += 6.0  # 0.6 of one in the second: ordinary there
+    assert c.scores(strange_first)[0] > c.threshold > c.scores(strange_second)[0]
+
+
+def test_the_distance_is_the_smallest_mahalanobis_distance_to_a_class_mean():
+    from lfo.recognition.reliability import FeatureDensity
+
+    rng = np.random.default_rng(6)
+    features, labels = rng.normal(size=(600, 5)) * [1, 2, 3, 4, 5], rng.integers(0, 3, 600)
+    density = FeatureDensity.fit(features, labels, 4, 0, 5)  # class 3 has no images: NaN means
+    probe = rng.normal(size=(7, 5)) * 4
+    direct = [min((x - m) @ density.precision @ (x - m) for m in density.means[:3]) for x in probe]
+    np.testing.assert_allclose(density.distances(probe), direct, rtol=1e-10)
+
+
+def test_a_calibration_from_before_the_two_depths_loads_as_one_unscaled_density(shipped):
+    """Checkpoints calibrated before 2026-12-17 kept one density on the last stage's columns."""
+    from lfo.recognition.reliability import Calibration
+
+    new = shipped.calibration.to_payload()
+    old = {k: v for k, v in new.items() if k != "densities"}
+    old.update(means=new["densities"][0]["means"], precision=new["densities"][0]["precision"])
+    loaded = Calibration.from_payload(old)
+    (density,) = loaded.densities
+    assert (density.start, density.stop, density.scale) == (0, shipped.calibration.densities[0].stop, 1.0)
+    last_stage = shipped.calibration.densities[0]
+    features = np.random.default_rng(4).normal(size=(3, shipped.calibration.densities[-1].stop))
+    np.testing.assert_allclose(loaded.scores(features), last_stage.distances(features) * last_stage.scale)
 
 
 @pytest.mark.parametrize("kind", ["blue", "black", "noise", "gradient", "stripes"])
@@ -67,12 +111,44 @@ def test_images_with_no_hand_are_flagged_and_answered_by_the_affordance_alone(sh
         "stripes": np.broadcast_to((((np.arange(size) // 8) % 2) * 255)[:, None, None], (size, size, 3)).astype(np.uint8),
     }[kind]
     evidence = shipped.assess(np.ascontiguousarray(image))
-    assert not evidence.reliable[0] and evidence.scores[0] > evidence.threshold
+    assert not evidence.reliable[0]
     db = AffordanceDB.shipped()
-    result = fuse_one(shipped, evidence.p[0], db, "apple", "varied", kind, (evidence.scores[0], evidence.threshold))
+    result = fuse_one(shipped, evidence.p[0], db, "apple", "varied", kind, evidence.checks()[0])
     assert result.method == "varied-only" and FLAG_UNRELIABLE in result.flags and not result.evidence["reliable"]
     apple = db.entries["apple"].varied
     assert result.grasp_type == max(apple, key=apple.get)
+
+
+def test_the_no_hand_head_flags_what_the_distance_lets_through():
+    """An image near the training features (a small score) but read as showing no hand is
+    unreliable; the check says which of the two made it so."""
+    from lfo.recognition.presence import NO_HAND, fit_presence
+    from lfo.recognition.recognizer import ImageCheck
+
+    rng = np.random.default_rng(5)
+    hands, no_hands = rng.normal(0.0, 1.0, (400, 6)), rng.normal(0.0, 1.0, (400, 6)) + np.r_[2.0, np.zeros(5)]
+    head = fit_presence(hands, no_hands, rng.normal(0.0, 1.0, (200, 6)))
+    assert head.info["heldout_hands_flagged"] < 0.25 < 0.75 < head.info["fit_no_hands_flagged"]
+    p = head.p_no_hand(np.array([[4.0, 0, 0, 0, 0, 0], [-2.0, 0, 0, 0, 0, 0]]))
+    assert p[0] > NO_HAND > p[1]
+    seen = ImageCheck(0.5, 1.0, float(p[0]))
+    assert not seen.reliable and seen.why_unreliable().startswith("no hand seen")
+    assert seen.to_dict()["reliable"] is False and seen.to_dict()["p_no_hand"] == pytest.approx(p[0], abs=1e-4)
+    far = ImageCheck(2.0, 1.0, float(p[1]))
+    assert not far.reliable and far.why_unreliable().startswith("out-of-distribution score 2.00 > threshold 1.00")
+    assert ImageCheck(0.5, 1.0, float(p[1])).reliable and ImageCheck(0.5, 1.0).why_unreliable() == ""
+
+
+def test_the_shipped_no_hand_head_flags_rendered_scenes_without_the_hand(shipped, tmp_path):
+    from lfo.recognition.network import torch_before_gl
+
+    torch_before_gl()
+    from lfo.synth.run import render_set
+
+    render_set("no-hand-empty", 1, 128, tmp_path / "empty", seed=61, progress=False, workers=1)
+    images = np.stack([np.asarray(Image.open(p).convert("RGB")) for p in sorted((tmp_path / "empty").rglob("*.png"))])
+    evidence = shipped.assess(images)
+    assert np.mean(evidence.p_no_hand > 0.5) > 0.8 and np.mean(~evidence.reliable) > 0.8
 
 
 def test_images_of_the_training_look_are_not_flagged(shipped, rendered):
@@ -98,7 +174,8 @@ def test_calibration_is_kept_in_the_checkpoint_and_the_cli_says_unreliable(shipp
     path = Recognizer.load(runtime="torch").save(tmp_path / "copy.pt", half=True)
     again = Recognizer.load(path)
     assert again.calibration.threshold == pytest.approx(shipped.calibration.threshold)
-    np.testing.assert_allclose(again.calibration.precision, shipped.calibration.precision, rtol=1e-6)
+    for a, b in zip(again.calibration.densities, shipped.calibration.densities, strict=True):
+        np.testing.assert_allclose(a.precision, b.precision, rtol=1e-6)
     blue = tmp_path / "blue.png"
     Image.new("RGB", (200, 200), (30, 60, 220)).save(blue)
     r = run_lfo("recognize", "--image", str(blue), "--object", "apple", "--json")

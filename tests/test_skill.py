@@ -289,7 +289,9 @@ def test_a_batch_of_images_is_seen_in_one_pass_as_each_alone(teacher, tmp_path):
         (alone,) = teacher.see([path])
         assert isinstance(together, Seen) and together.seconds > 0
         np.testing.assert_allclose(together.p, alone.p, atol=1e-6)
-        assert together.hand == alone.hand and together.check == pytest.approx(alone.check)
+        assert together.hand == alone.hand and together.check.threshold == alone.check.threshold
+        assert together.check.score == pytest.approx(alone.check.score)
+        assert together.check.p_no_hand == pytest.approx(alone.check.p_no_hand)
     record = teacher.teach(paths[0], "Pick up the apple", "panda", default_scene(), seen=seen[0]).record
     assert record.recognition.p_image == teacher.teach(paths[0], "Pick up the apple", "panda", default_scene()).record.recognition.p_image
 

@@ -52,12 +52,20 @@ def register(commands) -> None:
     p = commands.add_parser(
         "calibrate",
         help="say how sure a model is: temperature and out-of-distribution threshold, stored in the checkpoint",
-        description="Fit the temperature of p(g|i) and the out-of-distribution score's threshold on a "
-        "held-out look, the feature statistics on the training look, and write them into the checkpoint.",
+        description="Fit the temperature of p(g|i) and the out-of-distribution score's threshold on "
+        "held-out renders, the feature statistics and the left/right head on the training looks, with "
+        "--no-hand the no-hand head, and write them into the checkpoint.",
     )
     p.add_argument("model", help="checkpoint to calibrate")
-    p.add_argument("--fit", required=True, metavar="DATASET", help="the training look (its train split is used)")
-    p.add_argument("--heldout", required=True, metavar="DATASET", help="a look never trained on (e.g. lfo synth --set ycb-mimic)")
+    p.add_argument(
+        "--fit", required=True, nargs="+", metavar="DATASET", help="the training looks (the train split of each is used)"
+    )
+    p.add_argument(
+        "--heldout", required=True, nargs="+", metavar="DATASET", help="renders never trained on (e.g. lfo synth --set ycb-mimic)"
+    )
+    p.add_argument(
+        "--no-hand", nargs="+", default=(), metavar="DATASET", help="renders with no hand (lfo synth --set no-hand, no-hand-empty)"
+    )
     p.add_argument("-o", "--output", help="checkpoint to write (default: the model, replaced)")
     p.add_argument("--threads", type=integer(1), default=os.cpu_count(), help="torch CPU threads")
     p.add_argument("--quiet", action="store_true")
@@ -194,15 +202,21 @@ def run_calibrate(args) -> int:
     check_writable(output)
     torch.set_num_threads(args.threads)
     recognizer = Recognizer.load(args.model, runtime="torch")
-    calibration = calibrate(recognizer, args.fit, args.heldout, default_taxonomy(), progress=not args.quiet)
+    calibration = calibrate(recognizer, args.fit, args.heldout, default_taxonomy(), args.no_hand, progress=not args.quiet)
     half = all(v.dtype == torch.float16 for v in _stored_weights(args.model))
     dataclasses.replace(recognizer, calibration=calibration).save(output, half=half)
     i = calibration.info
     print(
         f"wrote {output}: temperature {calibration.temperature:.3f} (held-out ECE {i['heldout_ece_before']:.3f} -> "
-        f"{i['heldout_ece_after']:.3f}), out-of-distribution threshold {calibration.threshold:.1f} "
+        f"{i['heldout_ece_after']:.3f}), out-of-distribution threshold {calibration.threshold:.3f} "
         f"({i['heldout_flagged']:.1%} of the {i['n_heldout']} held-out images above it)"
     )
+    if calibration.presence is not None:
+        h = calibration.presence.info
+        print(
+            f"  no-hand head: {h['fit_no_hands_flagged']:.1%} of the no-hand renders and "
+            f"{h['heldout_hands_flagged']:.1%} of the held-out images of hands above p {h['no_hand']}"
+        )
     return 0
 
 
@@ -284,8 +298,12 @@ def run_recognize(args) -> int:
     print(table(rows, ("grasp type", "p(g|i)", f"p(g|o) {args.kind}", "p(g|i,o)")))
     e = result.evidence
     if e is not None:
-        verdict = "reliable" if e["reliable"] else "UNRELIABLE: the image is unlike what the model was trained on"
-        print(f"image evidence: out-of-distribution score {e['score']:.0f} (threshold {e['threshold']:.0f}): {verdict}")
+        from lfo.recognition.recognizer import ImageCheck
+
+        why = ImageCheck(e["score"], e["threshold"], e.get("p_no_hand")).why_unreliable()
+        no_hand = f", p(no hand) {e['p_no_hand']:.2f}" if "p_no_hand" in e else ""
+        verdict = f"UNRELIABLE: {why}" if why else "reliable"
+        print(f"image evidence: out-of-distribution score {e['score']:.2f} (threshold {e['threshold']:.2f}){no_hand}: {verdict}")
     print(
         f"answer: {result.grasp_type} ({result.method})"
         + (f"  [flags: {', '.join(result.flags)}]" if result.flags else "")

@@ -210,7 +210,8 @@ def five_methods(
     lines = [
         f"# {name}: {TITLES['cnn+varied']} vs the other methods",
         "",
-        f"CNN trained on `{train_set}`, tested on {config.sets} test datasets of {config.per_object} "
+        (f"CNN `{recognizer.source}`" if config.model else f"CNN trained on `{train_set}`")
+        + f", tested on {config.sets} test datasets of {config.per_object} "
         f"images per object drawn from `{test_set}` ({len(pool.grasp_index)} images).",
         "",
         "| method | mean accuracy | std | median |",

@@ -77,7 +77,7 @@ def evaluate(recognizer, dataset, db, progress: bool = True) -> Evaluation:
     if not items:
         return Evaluation(str(dataset), recognizer.source, tax.ids, labels, {m: np.zeros((0, len(tax))) for m in METHODS}, np.zeros(0, bool), skipped)
     evidence = recognizer.assess(np.stack(images))
-    checks = [None] * len(items) if evidence.scores is None else [(s, evidence.threshold) for s in evidence.scores]
+    checks = evidence.checks()
     probabilities = {"cnn": recognizer.to_taxonomy(evidence.p, tax)}
     for kind in ("varied", "uniform"):
         answers = [

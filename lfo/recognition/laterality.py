@@ -1,11 +1,11 @@
 """Which hand the image shows: a left/right head on the recognizer's pooled features.
 
 The CNN is trained on right hands with random horizontal reflections, yet its features keep
-enough of the image's handedness for a linear read-out. The head is an L2-regularised
-logistic regression on standardised features, fitted by ``lfo calibrate`` on the training
-look's images (right hands) and their mirror images (left hands: a mirrored first-person
-image of a right hand is one of a left hand), and measured on the held-out look the same
-way. Between :data:`SURE` and 1 - :data:`SURE` it does not decide ("unsure"); on an image
+enough of the image's handedness for a linear read-out. The head is a logistic read-out
+(:mod:`lfo.recognition.readout`), fitted by ``lfo calibrate`` on the training
+looks' images and their mirror images (a mirrored first-person image of a right hand is one
+of a left hand), each sorted by the hand it shows (a randomised set mirrors some of its
+renders; its manifest says which), and measured on the held-out renders the same way. Between :data:`SURE` and 1 - :data:`SURE` it does not decide ("unsure"); on an image
 whose evidence is unreliable it says nothing ("unknown").
 
 A left hand is mirrored before recognition (the CNN knows right hands) and the record says
@@ -15,40 +15,20 @@ hand performs the same type.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
-L2 = 1e-2  # weight decay of the logistic regression (per feature, on standardised features)
+from lfo.recognition.readout import LogisticReadout
+
 SURE = 0.8  # p(left) at or above it: left; at or below 1 - SURE: right; between: unsure
 
 
-@dataclass
-class LateralityHead:
-    """p(left | features) = sigmoid(((features - mean) / scale) . weights + bias)."""
-
-    mean: np.ndarray  # (D,)
-    scale: np.ndarray  # (D,)
-    weights: np.ndarray  # (D,)
-    bias: float
-    info: dict = field(default_factory=dict)  # what it was fitted on and its accuracies
+class LateralityHead(LogisticReadout):
+    """p(left | features): a :class:`lfo.recognition.readout.LogisticReadout` on the last
+    stage's pooled features (the first D columns: :func:`lfo.recognition.network.pooled_and_logits`)."""
 
     def p_left(self, features: np.ndarray) -> np.ndarray:
-        """(N,) probability that each image of (N, D) pooled features shows a left hand."""
-        z = ((np.asarray(features, dtype=np.float64) - self.mean) / self.scale) @ self.weights + self.bias
-        return 1.0 / (1.0 + np.exp(-z))
-
-    def to_payload(self) -> dict:
-        import torch
-
-        arrays = {k: torch.from_numpy(np.asarray(getattr(self, k), dtype=np.float32)) for k in ("mean", "scale", "weights")}
-        return {**arrays, "bias": float(self.bias), "info": dict(self.info)}
-
-    @classmethod
-    def from_payload(cls, data: dict) -> LateralityHead:
-        from lfo.recognition.reliability import _array
-
-        return cls(_array(data["mean"]), _array(data["scale"]), _array(data["weights"]), float(data["bias"]), dict(data.get("info", {})))
+        """(N,) probability that each image shows a left hand."""
+        return self.probability(features)
 
 
 def mirrored(images: np.ndarray) -> np.ndarray:
@@ -69,22 +49,7 @@ def hand_of(p_left: float, reliable: bool) -> str:
 
 def fit_laterality(right: np.ndarray, left: np.ndarray, heldout_right: np.ndarray, heldout_left: np.ndarray) -> LateralityHead:
     """Fit on (N, D) features of right-hand images and of their mirror images; measure on a held-out look's."""
-    from scipy.optimize import minimize
-
-    features = np.concatenate([right, left]).astype(np.float64)
-    labels = np.r_[np.zeros(len(right)), np.ones(len(left))]
-    mean, scale = features.mean(axis=0), features.std(axis=0) + 1e-6
-    z = (features - mean) / scale
-
-    def loss(theta):
-        w, b = theta[:-1], theta[-1]
-        logit = z @ w + b
-        value = np.mean(np.logaddexp(0.0, logit) - labels * logit) + 0.5 * L2 * w @ w
-        residual = 1.0 / (1.0 + np.exp(-logit)) - labels
-        return value, np.append(z.T @ residual / len(z) + L2 * w, residual.mean())
-
-    theta = minimize(loss, np.zeros(z.shape[1] + 1), jac=True, method="L-BFGS-B", options={"maxiter": 500}).x
-    head = LateralityHead(mean, scale, theta[:-1], float(theta[-1]))
+    head = LateralityHead.fit(right, left)
 
     def scored(rights, lefts):
         """(p_left, truth) of right-hand and left-hand features."""
@@ -103,13 +68,11 @@ def fit_laterality(right: np.ndarray, left: np.ndarray, heldout_right: np.ndarra
         sure = (p >= SURE) | (p <= 1.0 - SURE)
         return float(np.mean((p[sure] >= 0.5) == truth[sure])) if sure.any() else float("nan")
 
-    head.info = {
-        "l2": L2,
+    head.info.update({
         "sure": SURE,
-        "n_fit": int(len(features)),
         "fit_accuracy": accuracy(right, left),
         "heldout_accuracy": accuracy(heldout_right, heldout_left),
         "heldout_decided": decided(heldout_right, heldout_left),
         "heldout_accuracy_when_decided": right_when_decided(heldout_right, heldout_left),
-    }
+    })
     return head

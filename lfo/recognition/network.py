@@ -69,16 +69,38 @@ def freeze_all_but_head(net) -> None:
 
 
 def pooled_and_logits(net, x):
-    """(pooled backbone features (N, D), logits (N, C)) of a normalised (N, 3, H, W) batch:
-    torchvision's forward, split at the global pool (what the reliability checks read)."""
+    """(features (N, D + M), logits (N, C)) of a normalised (N, 3, H, W) batch: torchvision's
+    forward, with the feature maps averaged at two depths (what the reliability checks read).
+
+    Columns [0, D) are the last stage's pooled features (the classifier's input,
+    :func:`pooled_width`); columns [D, D + M) average the feature map that enters the last
+    downsampling stage (a ResNet's layer3), which still tells textures and plain surfaces
+    from a hand's.
+    """
     import torch
 
-    if not hasattr(net, "fc"):  # MobileNetV3 and EfficientNet: features, pool, classifier
-        pooled = torch.flatten(net.avgpool(net.features(x)), 1)
-        return pooled, net.classifier(pooled)
-    x = net.maxpool(net.relu(net.bn1(net.conv1(x))))
-    pooled = torch.flatten(net.avgpool(net.layer4(net.layer3(net.layer2(net.layer1(x))))), 1)
-    return pooled, net.fc(pooled)
+    if hasattr(net, "fc"):
+        stages = [net.layer1, net.layer2, net.layer3, net.layer4]
+        x = net.maxpool(net.relu(net.bn1(net.conv1(x))))
+    else:  # MobileNetV3 and EfficientNet: features, pool, classifier
+        stages = list(net.features)
+    middle = x
+    for stage in stages:
+        out = stage(x)
+        if out.shape[-1] < x.shape[-1]:
+            middle = x
+        x = out
+    pooled = torch.flatten(net.avgpool(x), 1)
+    logits = net.fc(pooled) if hasattr(net, "fc") else net.classifier(pooled)
+    return torch.cat([pooled, middle.mean(dim=(2, 3))], dim=1), logits
+
+
+def pooled_width(net) -> int:
+    """D: how many of :func:`pooled_and_logits`'s feature columns are the last stage's."""
+    import torch
+
+    head = net.fc if hasattr(net, "fc") else net.classifier
+    return next(m for m in head.modules() if isinstance(m, torch.nn.Linear)).in_features
 
 
 def torch_before_gl() -> None:

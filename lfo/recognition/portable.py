@@ -1,7 +1,7 @@
 """The recognizer as an ONNX model: exported from a checkpoint, run with onnxruntime (no torch).
 
 The graph takes (N, S, S, 3) uint8 RGB images of the model's input size and returns the pooled
-backbone features (N, D) and the logits (N, C) as float32: the normalisation is inside it, so
+backbone features (N, D + M) and the logits (N, C) as float32: the normalisation is inside it, so
 a caller only resizes. The exporter folds the batch norms into the convolutions (float32
 weights, so the file is twice a float16 checkpoint's size; the outputs stay within 1e-5 of
 torch's). The checkpoint's fields except the weights (classes, input size, prior, recipe,
@@ -88,6 +88,8 @@ def _encoded(value):
     the calibration's and the laterality head's) as base64 float32."""
     if isinstance(value, dict):
         return {k: _encoded(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_encoded(v) for v in value]
     if isinstance(value, np.ndarray) or hasattr(value, "numpy"):
         values = np.asarray(value.numpy() if hasattr(value, "numpy") else value, dtype=np.float32)
         return {"shape": list(values.shape), "float32_base64": base64.b64encode(values.tobytes()).decode("ascii")}
@@ -100,6 +102,8 @@ def _decoded(value):
             raw = base64.b64decode(value["float32_base64"])
             return np.frombuffer(raw, dtype=np.float32).reshape(value["shape"]).astype(np.float64)
         return {k: _decoded(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_decoded(v) for v in value]
     return value
 
 

@@ -31,7 +31,7 @@ class Recognition:
     method: str
     flags: list[str] = field(default_factory=list)
     model: str = ""
-    evidence: dict | None = None  # {score, threshold, reliable}: the out-of-distribution check of the image
+    evidence: dict | None = None  # {score, threshold, p_no_hand, reliable}: the image's reliability check
     laterality: dict | None = None  # {hand, p_left, mirrored}: which hand the image shows
 
     def to_dict(self) -> dict:
@@ -57,10 +57,10 @@ def fuse_one(
 ) -> Recognition:
     """Fuse one image's model output (C,) with the affordance of ``object_name`` from ``db``.
 
-    ``evidence`` is ``(score, threshold)`` of the image's out-of-distribution check (None: not
-    checked). Where the image evidence is unreliable (a score above the threshold), or
-    p(g|i) puts less than :data:`SUPPORT_MASS_MIN` on the object's support, the answer is the
-    affordance alone (method ``varied-only`` / ``uniform-only``), flagged.
+    ``evidence`` is the image's :class:`lfo.recognition.recognizer.ImageCheck` (None: not
+    checked). Where the image evidence is unreliable (a score above the threshold, or no
+    hand seen), or p(g|i) puts less than :data:`SUPPORT_MASS_MIN` on the object's support,
+    the answer is the affordance alone (method ``varied-only`` / ``uniform-only``), flagged.
     """
     from lfo.fusion import FLAG_AFFORDANCE_ONLY, fuse
 
@@ -69,7 +69,7 @@ def fuse_one(
     flags = []
     known = {tax.find(c) for c in recognizer.classes}
     lacking = [g for g in tax.ids if g not in known]
-    reliable = evidence is None or bool(evidence[0] <= evidence[1])
+    reliable = evidence is None or evidence.reliable
     if not reliable:
         flags.append(FLAG_UNRELIABLE)
     match, dist = (None, None)
@@ -101,9 +101,7 @@ def fuse_one(
         method=method,
         flags=flags,
         model=recognizer.source,
-        evidence=None
-        if evidence is None
-        else {"score": round(float(evidence[0]), 3), "threshold": round(float(evidence[1]), 3), "reliable": reliable},
+        evidence=None if evidence is None else evidence.to_dict(),
     )
 
 
@@ -115,9 +113,8 @@ def fuse_image(recognizer, image: np.ndarray, db, object_name: str | None, kind:
 def fuse_images(recognizer, images: np.ndarray, db, object_name, kind: str, names) -> list[Recognition]:
     """:func:`fuse_image` for (N, H, W, 3) images in one forward pass (and one more for left hands)."""
     evidence, hands = assess_hands(recognizer, images)
-    checks = [None] * len(names) if evidence.scores is None else [(s, evidence.threshold) for s in evidence.scores]
     out = []
-    for p, n, c, hand in zip(evidence.p, names, checks, hands, strict=True):
+    for p, n, c, hand in zip(evidence.p, names, evidence.checks(), hands, strict=True):
         out.append(with_hand(fuse_one(recognizer, p, db, object_name, kind, str(n), c), hand))
     return out
 
@@ -142,7 +139,10 @@ def assess_hands(recognizer, images: np.ndarray):
         again = recognizer.assess(mirrored(np.asarray(images)[left]))
         p, scores = evidence.p.copy(), evidence.scores.copy()
         p[left], scores[left] = again.p, again.scores
-        evidence = replace(evidence, p=p, scores=scores)
+        no_hand = None if evidence.p_no_hand is None else evidence.p_no_hand.copy()
+        if no_hand is not None:
+            no_hand[left] = again.p_no_hand
+        evidence = replace(evidence, p=p, scores=scores, p_no_hand=no_hand)
         for i in left:
             hands[i]["mirrored"] = True
     return evidence, hands

@@ -10,7 +10,7 @@ Checkpoint (``torch.save`` of a dict, written atomically)::
     recipe: {optimiser, lr, batch, epochs, patience, augmentation, seed, freeze_backbone, ...}
     metrics: {valid_accuracy, epochs_run, train_seconds, n_train, n_valid, ...}
     state_dict: weights (float16 when saved with half=True; loaded back as float32)
-    calibration: optional {temperature, means, precision, threshold, info}
+    calibration: optional {temperature, densities, threshold, info, laterality, presence}
                  (:mod:`lfo.recognition.reliability`; written by ``lfo calibrate``)
 
 The same model exported to ONNX (``lfo onnx``, :mod:`lfo.recognition.portable`) runs with
@@ -40,6 +40,40 @@ RUNTIMES = ("auto", "torch")
 
 
 @dataclass(frozen=True)
+class ImageCheck:
+    """One image's reliability check: its out-of-distribution score against the model's
+    threshold and, where the model has a no-hand head, p(no hand) against
+    :data:`lfo.recognition.presence.NO_HAND`."""
+
+    score: float
+    threshold: float
+    p_no_hand: float | None = None
+
+    @property
+    def reliable(self) -> bool:
+        from lfo.recognition.presence import NO_HAND
+
+        return self.score <= self.threshold and (self.p_no_hand is None or self.p_no_hand <= NO_HAND)
+
+    def why_unreliable(self) -> str:
+        """What makes the evidence unreliable ("" when it is reliable)."""
+        from lfo.recognition.presence import NO_HAND
+
+        why = []
+        if self.score > self.threshold:
+            why.append(f"out-of-distribution score {self.score:.2f} > threshold {self.threshold:.2f}")
+        if self.p_no_hand is not None and self.p_no_hand > NO_HAND:
+            why.append(f"no hand seen (p {self.p_no_hand:.2f})")
+        return "; ".join(why)
+
+    def to_dict(self) -> dict:
+        out = {"score": round(float(self.score), 3), "threshold": round(float(self.threshold), 3)}
+        if self.p_no_hand is not None:
+            out["p_no_hand"] = round(float(self.p_no_hand), 4)
+        return {**out, "reliable": self.reliable}
+
+
+@dataclass(frozen=True)
 class Evidence:
     """What the image says and how far to trust it, for N images."""
 
@@ -47,13 +81,19 @@ class Evidence:
     scores: np.ndarray | None  # (N,) out-of-distribution scores (None: the model has no calibration)
     threshold: float | None
     p_left: np.ndarray | None = None  # (N,) p(the image shows a left hand); None without a laterality head
+    p_no_hand: np.ndarray | None = None  # (N,) p(the image shows no hand); None without a no-hand head
+
+    def checks(self) -> list[ImageCheck | None]:
+        """Each image's :class:`ImageCheck` (None: the model has no calibration)."""
+        if self.scores is None:
+            return [None] * len(self.p)
+        no_hand = [None] * len(self.p) if self.p_no_hand is None else [float(v) for v in self.p_no_hand]
+        return [ImageCheck(float(s), float(self.threshold), h) for s, h in zip(self.scores, no_hand, strict=True)]
 
     @property
     def reliable(self) -> np.ndarray:
         """(N,) bool: the image looks like what the model was made for (always, without a calibration)."""
-        if self.scores is None:
-            return np.ones(len(self.p), dtype=bool)
-        return self.scores <= self.threshold
+        return np.array([c is None or c.reliable for c in self.checks()], dtype=bool)
 
 
 @dataclass
@@ -87,7 +127,8 @@ class Recognizer:
         if c is None:
             return Evidence(softmax(logits), None, None)
         p_left = None if c.laterality is None else c.laterality.p_left(features)
-        return Evidence(softmax(logits, c.temperature), c.scores(features), c.threshold, p_left)
+        p_no_hand = None if c.presence is None else c.presence.p_no_hand(features)
+        return Evidence(softmax(logits, c.temperature), c.scores(features), c.threshold, p_left, p_no_hand)
 
     def features_and_logits(self, images: np.ndarray, batch: int = 64) -> tuple[np.ndarray, np.ndarray]:
         """(N, D) pooled backbone features and (N, C) logits of (N, H, W, 3) uint8 images."""

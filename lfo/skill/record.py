@@ -272,10 +272,12 @@ class Demonstration(FileModel):
 
 
 class ImageEvidence(FileModel):
-    """The image's out-of-distribution check: its score, the model's threshold, and the verdict."""
+    """The image's reliability check: its out-of-distribution score, the model's threshold,
+    p(no hand) where the model has a no-hand head (lfo.recognition.presence), and the verdict."""
 
     score: NonNegative
     threshold: NonNegative
+    p_no_hand: Probability | None = None
     reliable: StrictBool
 
 

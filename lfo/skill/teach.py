@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -19,6 +20,9 @@ from lfo.skill.record import (
     sha256_of,
 )
 from lfo_base.errors import LfoError
+
+if TYPE_CHECKING:
+    from lfo.recognition.recognizer import ImageCheck
 
 
 @dataclass
@@ -37,12 +41,12 @@ class Timings:
 @dataclass(frozen=True)
 class Seen:
     """What a demonstration's image shows: calibrated p(g|i) (one per class), the hand (see
-    :func:`lfo.recognition.recognize.assess_hands`; None without a laterality head), the
-    out-of-distribution (score, threshold) or None, and the seconds the CNN took for it."""
+    :func:`lfo.recognition.recognize.assess_hands`; None without a laterality head), its
+    reliability check (None: a model without a calibration), and the seconds the CNN took for it."""
 
     p: np.ndarray
     hand: dict | None
-    check: tuple[float, float] | None
+    check: ImageCheck | None
     seconds: float
 
 
@@ -86,8 +90,7 @@ class Teacher:
         if loaded:
             evidence, hands = assess_hands(self.recognizer, np.stack([im for _, im in loaded]))
             share = (time.perf_counter() - start) / len(loaded)
-            for k, (i, _) in enumerate(loaded):
-                check = None if evidence.scores is None else (float(evidence.scores[k]), evidence.threshold)
+            for k, ((i, _), check) in enumerate(zip(loaded, evidence.checks(), strict=True)):
                 out[i] = Seen(evidence.p[k], hands[k], check, share)
         return out
 
@@ -129,7 +132,7 @@ class Teacher:
         clock.parse = time.perf_counter() - t
         object_name = scene.object or parsed.object
         flags = []
-        check, hand = None, None  # the image's out-of-distribution (score, threshold); the hand it shows
+        check, hand = None, None  # the image's reliability check; the hand it shows
         if image is not None:
             if seen is None:
                 seen = self.see([image], hand_box)[0]
@@ -411,10 +414,10 @@ def summary_lines(t: Teaching) -> list[str]:
     lines.append("  top: " + ", ".join(f"{g} {p:.2f}" for g, p in top))
     evidence = rec.recognition.image_evidence
     if evidence is not None and not evidence.reliable:
-        lines.append(
-            f"  image evidence UNRELIABLE: out-of-distribution score {evidence.score:.0f} > threshold "
-            f"{evidence.threshold:.0f}; the object's affordance alone answered"
-        )
+        from lfo.recognition.recognizer import ImageCheck
+
+        why = ImageCheck(evidence.score, evidence.threshold, evidence.p_no_hand).why_unreliable()
+        lines.append(f"  image evidence UNRELIABLE: {why}; the object's affordance alone answered")
     if grasp is not None:
         lines.append(
             f"robot {rec.robot.name}: feasible; grip {grasp.grip}, approach "

@@ -1,21 +1,21 @@
 """How far to trust a recognizer's p(g|i): temperature scaling and an out-of-distribution score.
 
 - **Temperature** T (Guo et al., 2017): p(g|i) = softmax(logits / T), with T minimising the
-  negative log-likelihood on a held-out synthetic look (``ycb-mimic``: other colours,
-  textures and proportions than training).
+  negative log-likelihood on held-out renders (for the shipped model ``ycb-mimic``, other
+  colours, textures and proportions than training, and ``ycb-varied`` of another seed).
 - **Out-of-distribution score** (Lee et al., 2018): at each of two depths of the backbone
   (the columns of :func:`lfo.recognition.network.pooled_and_logits`: the last stage's
   pooled features and those entering the last downsampling stage), the smallest squared
   Mahalanobis distance of the image's features from a class mean, with one covariance
   shared by the classes and shrunk toward its mean variance (:data:`SHRINK`), fitted on
   the training looks; each depth's distance divided by its :data:`QUANTILE` on the held-out
-  look, and the larger of the two kept. The last stage alone knows hands and objects but
+  renders, and the larger of the two kept. The last stage alone knows hands and objects but
   lets plain gradients and stripes through (a quarter of them, measured); the earlier one
   sees their texture. Softmax confidence cannot do this job: a plain blue image gets
   p = 0.99997 for one type, while its features lie far from every class.
-- **Threshold**: the :data:`QUANTILE` of the held-out look's scores. Above it the image
-  evidence is unreliable: the answer falls back to the affordance alone (flag
-  ``image_unreliable``).
+- **Threshold**: the :data:`QUANTILE` of the held-out renders' scores. Above it, or where
+  the no-hand head (:mod:`lfo.recognition.presence`) sees no hand, the image evidence is
+  unreliable: the answer falls back to the affordance alone (flag ``image_unreliable``).
 """
 
 from __future__ import annotations

@@ -131,7 +131,9 @@ class Recognizer:
         return Evidence(softmax(logits, c.temperature), c.scores(features), c.threshold, p_left, p_no_hand)
 
     def features_and_logits(self, images: np.ndarray, batch: int = 64) -> tuple[np.ndarray, np.ndarray]:
-        """(N, D) pooled backbone features and (N, C) logits of (N, H, W, 3) uint8 images."""
+        """(N, D + M) backbone features at two depths (see
+        :func:`lfo.recognition.network.pooled_and_logits`) and (N, C) logits of (N, H, W, 3)
+        uint8 images."""
         images = np.asarray(images)
         if images.ndim == 3:
             images = images[None]

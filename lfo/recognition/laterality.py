@@ -1,4 +1,4 @@
-"""Which hand the image shows: a left/right head on the recognizer's pooled features.
+"""Which hand the image shows: a left/right head on the recognizer's features.
 
 The CNN is trained on right hands with random horizontal reflections, yet its features keep
 enough of the image's handedness for a linear read-out. The head is a logistic read-out
@@ -23,8 +23,9 @@ SURE = 0.8  # p(left) at or above it: left; at or below 1 - SURE: right; between
 
 
 class LateralityHead(LogisticReadout):
-    """p(left | features): a :class:`lfo.recognition.readout.LogisticReadout` on the last
-    stage's pooled features (the first D columns: :func:`lfo.recognition.network.pooled_and_logits`)."""
+    """p(left | features): a :class:`lfo.recognition.readout.LogisticReadout` on the features
+    at both depths (:func:`lfo.recognition.network.pooled_and_logits`; a head fitted before
+    2026-12-17 reads the first D columns, the last stage's, that it was fitted on)."""
 
     def p_left(self, features: np.ndarray) -> np.ndarray:
         """(N,) probability that each image shows a left hand."""

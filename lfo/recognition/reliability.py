@@ -204,7 +204,7 @@ def calibrate(recognizer, fit_paths, heldout_paths, taxonomy, no_hand_paths=(), 
     """Fit ``recognizer``'s calibration: the feature statistics on the datasets at ``fit_paths``
     (the ``train`` split of each that has one: the training looks), temperature and threshold
     on those at ``heldout_paths`` (renders never trained on), each image also mirrored (a left
-    hand; each argument one path or several); the laterality head on the last stage's features; with ``no_hand_paths`` (renders
+    hand; each argument one path or several); the laterality head; with ``no_hand_paths`` (renders
     without the hand: ``lfo synth --set no-hand``) the no-hand head. Each path may be an
     ``lfo synth`` folder or a manifest."""
     from lfo.recognition.laterality import fit_laterality
@@ -234,7 +234,7 @@ def calibrate(recognizer, fit_paths, heldout_paths, taxonomy, no_hand_paths=(), 
     )
     calibration.info.update({"fit_sets": _names(fit_paths), "heldout_sets": _names(heldout_paths), "mirrored_too": True})
     calibration.laterality = fit_laterality(
-        *_by_hand(fit_given, fit_mirror, fit_is_left, width), *_by_hand(held_given, held_mirror, held_is_left, width)
+        *_by_hand(fit_given, fit_mirror, fit_is_left), *_by_hand(held_given, held_mirror, held_is_left)
     )
     if no_hand_paths:
         empty = _load_sets(recognizer, no_hand_paths, taxonomy, progress, "no-hand")[0].images
@@ -255,11 +255,10 @@ def _names(paths) -> list[str]:
     return [str(paths)] if isinstance(paths, str | Path) else [str(p) for p in paths]
 
 
-def _by_hand(given: np.ndarray, mirror: np.ndarray, is_left: np.ndarray, width: int):
-    """(features of right hands, of left hands): each image's last-stage features as given and
-    mirrored, sorted by the hand each then shows."""
-    right = np.where(is_left[:, None], mirror, given)[:, :width]
-    return right, np.where(is_left[:, None], given, mirror)[:, :width]
+def _by_hand(given: np.ndarray, mirror: np.ndarray, is_left: np.ndarray):
+    """(features of right hands, of left hands): each image's features as given and mirrored,
+    sorted by the hand each then shows."""
+    return np.where(is_left[:, None], mirror, given), np.where(is_left[:, None], given, mirror)
 
 
 def _load_sets(recognizer, paths, taxonomy, progress: bool, name: str, *, train_only: bool = False):

@@ -187,6 +187,27 @@ def test_calibration_is_kept_in_the_checkpoint_and_the_cli_says_unreliable(shipp
     assert "image_unreliable" in record and "reliable: false" in record
 
 
+def test_calibration_sets_know_which_renders_show_a_left_hand(shipped, tmp_path):
+    """ycb-varied mirrors some renders into left hands; the laterality head is fitted with each
+    image sorted by the hand it shows, as the manifest's randomised.left column says."""
+    import csv
+
+    from grasp_map.taxonomy import default_taxonomy
+    from lfo.recognition.network import torch_before_gl
+    from lfo.recognition.reliability import _load_sets
+
+    torch_before_gl()
+    from lfo.synth.run import render_set
+
+    render_set("ycb-varied", 1, 128, tmp_path / "varied", seed=3, progress=False, workers=1)
+    render_set("ycb", 1, 128, tmp_path / "ycb", seed=3, progress=False, workers=1)
+    with open(tmp_path / "varied" / "manifest.csv", newline="") as f:
+        truth = [r["randomised.left"] == "True" for r in csv.DictReader(f)]
+    loaded, left = _load_sets(shipped, [tmp_path / "varied", str(tmp_path / "ycb")], default_taxonomy(), False, "x")
+    assert len(left) == len(loaded.labels) == len(truth) + 53
+    assert list(left[: len(truth)]) == truth and 0 < sum(truth) < len(truth) and not left[len(truth) :].any()
+
+
 def test_lfo_calibrate_writes_the_calibration_into_a_checkpoint(tmp_path):
     from lfo.synth.run import render_set
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from pathlib import Path
 
 import numpy as np
 
@@ -248,11 +249,13 @@ def calibrate(recognizer, fit_paths, heldout_paths, taxonomy, no_hand_paths=(), 
     return calibration
 
 
-def _names(paths) -> list[str]:
-    """One path or several, as a list of strings."""
-    from pathlib import Path
+def _as_list(paths) -> list[Path]:
+    """One path or several, as a list."""
+    return [Path(paths)] if isinstance(paths, str | Path) else [Path(p) for p in paths]
 
-    return [str(paths)] if isinstance(paths, str | Path) else [str(p) for p in paths]
+
+def _names(paths) -> list[str]:
+    return [str(p) for p in _as_list(paths)]
 
 
 def _by_hand(given: np.ndarray, mirror: np.ndarray, is_left: np.ndarray):
@@ -267,14 +270,12 @@ def _load_sets(recognizer, paths, taxonomy, progress: bool, name: str, *, train_
     ``lfo synth`` folder stands for its manifest, whose ``randomised.left`` column says which
     renders were mirrored; images of other datasets count as right hands."""
     import csv
-    from pathlib import Path
 
     from lfo.datasets import scan_dataset
     from lfo.recognition.train import load_set
 
     items, lefts = [], set()
-    for path in [paths] if isinstance(paths, str | Path) else paths:
-        path = Path(path)
+    for path in _as_list(paths):
         manifest = path / "manifest.csv" if (path / "manifest.csv").is_file() else path
         found = scan_dataset(manifest, taxonomy).items
         items += ([i for i in found if i.split == "train"] or found) if train_only else found

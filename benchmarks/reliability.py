@@ -108,7 +108,7 @@ def main() -> None:
 
 def _measure(look, model, data, objects, db, fuse_one, softmax, ece) -> dict:
     features, logits = model.features_and_logits(data.images)
-    evidence = model.assess(data.images)
+    evidence = model.evidence(features, logits)
     raw, calibrated = softmax(logits), evidence.p
     truth = [model.classes[y] for y in data.labels]
     fused = [fuse_one(model, p, db, o, "varied", "").grasp_type for p, o in zip(raw, objects, strict=True)]

@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from lfo.recognition.presence import NO_HAND
 from lfo.recognition.reliability import Calibration
 from lfo_base.atomic import write_atomic
 from lfo_base.errors import InputError, NotFoundError
@@ -51,14 +52,10 @@ class ImageCheck:
 
     @property
     def reliable(self) -> bool:
-        from lfo.recognition.presence import NO_HAND
-
         return self.score <= self.threshold and (self.p_no_hand is None or self.p_no_hand <= NO_HAND)
 
     def why_unreliable(self) -> str:
         """What makes the evidence unreliable ("" when it is reliable)."""
-        from lfo.recognition.presence import NO_HAND
-
         why = []
         if self.score > self.threshold:
             why.append(f"out-of-distribution score {self.score:.2f} > threshold {self.threshold:.2f}")
@@ -120,9 +117,12 @@ class Recognizer:
 
     def assess(self, images: np.ndarray, batch: int = 64) -> Evidence:
         """Calibrated p(g|i) and the out-of-distribution score of each image (one forward pass)."""
+        return self.evidence(*self.features_and_logits(images, batch))
+
+    def evidence(self, features: np.ndarray, logits: np.ndarray) -> Evidence:
+        """:meth:`assess` of images whose :meth:`features_and_logits` are at hand."""
         from lfo.recognition.reliability import softmax
 
-        features, logits = self.features_and_logits(images, batch)
         c = self.calibration
         if c is None:
             return Evidence(softmax(logits), None, None)

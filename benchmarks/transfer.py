@@ -19,13 +19,28 @@ sets and recipes, they are not the shipped model's.
 from __future__ import annotations
 
 import argparse
+import itertools
 import tempfile
 import time
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 TEST_SETS = (("ycb-mimic", 52), ("mimed-test", 53))
+
+
+class Row(NamedTuple):
+    """One trained network and its scores."""
+
+    size: int
+    backbone: str
+    per_pair: int
+    train_set: str
+    recipe: str
+    valid: float
+    scores: tuple[float, ...]  # (accuracy, balanced accuracy) on each of TEST_SETS, in order
+    seconds: float
 
 
 def _scores(model, items) -> tuple[float, float]:
@@ -64,13 +79,13 @@ def _plot(rows, path: str) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, len(TEST_SETS), figsize=(5 * len(TEST_SETS), 3.6), sharey=True)
-    lines: dict[tuple, list] = {}
+    lines: dict[tuple, list[Row]] = {}
     for row in rows:
-        lines.setdefault(row[:2] + row[3:5], []).append(row)
+        lines.setdefault((row.size, row.backbone, row.train_set, row.recipe), []).append(row)
     for key, points in lines.items():
-        points.sort(key=lambda r: r[2])
+        points.sort(key=lambda r: r.per_pair)
         for k, ax in enumerate(axes):
-            ax.plot([r[2] for r in points], [r[6 + 2 * k] for r in points], marker="o", label=" ".join(map(str, key)))
+            ax.plot([r.per_pair for r in points], [r.scores[2 * k] for r in points], marker="o", label=" ".join(map(str, key)))
     for ax, (name, _) in zip(axes, TEST_SETS, strict=True):
         ax.set(title=f"CNN-only accuracy on {name}", xlabel="training images per pair", xscale="log")
         ax.grid(alpha=0.3)
@@ -108,31 +123,28 @@ def main() -> None:
             for name, seed in TEST_SETS:
                 render_set(name, 8, size, Path(tmp) / name, seed=seed, workers=2, progress=False)
                 tests[name] = scan_dataset(Path(tmp) / name / "manifest.csv", tax).items
-            for train_set in args.train_sets.split(","):
-                for per_pair in args.per_pair:
-                    manifests = _training_manifests(train_set, per_pair, size, Path(tmp))
-                    for backbone in args.backbones.split(","):
-                        for recipe in args.augment.split(","):
-                            config = TrainConfig(
-                                backbone=backbone, input_size=size, epochs=args.epochs, patience=3, seed=0,
-                                threads=args.threads, augment=recipe,
-                            )
-                            start = time.perf_counter()
-                            model, _ = train_on_dataset(manifests, config, progress=False)
-                            seconds = time.perf_counter() - start
-                            scores = [s for name, _ in TEST_SETS for s in _scores(model, tests[name])]
-                            row = (size, backbone, per_pair, train_set, recipe, model.metrics["valid_accuracy"], *scores, seconds)
-                            print("  " + " ".join(f"{v:.3f}" if isinstance(v, float) else str(v) for v in row), flush=True)
-                            rows.append(row)
+            for train_set, per_pair in itertools.product(args.train_sets.split(","), args.per_pair):
+                manifests = _training_manifests(train_set, per_pair, size, Path(tmp))
+                for backbone, recipe in itertools.product(args.backbones.split(","), args.augment.split(",")):
+                    config = TrainConfig(
+                        backbone=backbone, input_size=size, epochs=args.epochs, patience=3, seed=0,
+                        threads=args.threads, augment=recipe,
+                    )
+                    start = time.perf_counter()
+                    model, _ = train_on_dataset(manifests, config, progress=False)
+                    seconds = time.perf_counter() - start
+                    scores = tuple(s for name, _ in TEST_SETS for s in _scores(model, tests[name]))
+                    row = Row(size, backbone, per_pair, train_set, recipe, model.metrics["valid_accuracy"], scores, seconds)
+                    values = (*row[:6], *row.scores, row.seconds)
+                    print("  " + " ".join(f"{v:.3f}" if isinstance(v, float) else str(v) for v in values), flush=True)
+                    rows.append(row)
     sizes = ", ".join(f"{len(tests[n])} {n}" for n, _ in TEST_SETS)
     print(f"train: at most {args.epochs} epochs; test: {sizes} images")
     print("| px | backbone | per pair | training set | augmentation | validation | ycb-mimic | balanced | mimed-test | balanced | seconds |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for size, backbone, per_pair, train_set, recipe, valid, acc, bal, macc, mbal, seconds in rows:
-        print(
-            f"| {size} | {backbone} | {per_pair} | {train_set} | {recipe} | {valid:.3f} | {acc:.3f} | {bal:.3f} | "
-            f"{macc:.3f} | {mbal:.3f} | {seconds:.0f} |"
-        )
+    for r in rows:
+        scores = " | ".join(f"{v:.3f}" for v in r.scores)
+        print(f"| {r.size} | {r.backbone} | {r.per_pair} | {r.train_set} | {r.recipe} | {r.valid:.3f} | {scores} | {r.seconds:.0f} |")
     if args.plot:
         _plot(rows, args.plot)
         print(f"wrote {args.plot}")

@@ -339,7 +339,8 @@ class _SeedTable:
 
     def keys(self, R: np.ndarray, p: np.ndarray) -> np.ndarray:
         """(N, 7) the keys of N poses, (N, 3, 3) rotations and (N, 3) positions, as :meth:`_key`
-        makes one (vectorised: SciPy's Rotation gives the same x, y, z, w quaternions)."""
+        makes one (vectorised: SciPy's Rotation gives the same x, y, z, w quaternions, to 3e-16;
+        for one pose it costs 58 us against 3.4 for :meth:`_key`, which every IK solve calls twice)."""
         from scipy.spatial.transform import Rotation
 
         quaternions = Rotation.from_matrix(R).as_quat()

@@ -5,15 +5,18 @@
 Part 1, the default scene (the object 0.5 m in front, upright), every (object, grasp type)
 pair of the affordance support, planned for a pick: how many are reached and collision-free
 along every path (the planner with ``physics=False``), and how many also lift in MuJoCo
-physics (the planner as ``lfo check-map`` runs it), per grasp type.
+physics under the nominal model and every stress variant (the planner as ``lfo check-map``
+runs it), per grasp type; and how many of the kinematic planner's plans lift in the nominal
+model, and also under the stress variants (point contacts; the stand-in at 500 kg/m^3).
 
 Part 2, ``--placements`` seeded random placements: a random object of the catalog (with a
 random grasp type of its support) upright on the table at x in [0.35, 0.65] m, y in
 [-0.25, 0.25] m, turned uniformly about z. For each: the kinematic planner's feasible
-rate, the simulated success of what it calls feasible (the physics check, run on its
-plans), and the full planner's feasible rate.
+rate, the simulated success of what it calls feasible (nominal, and with the stress variants),
+and the full planner's feasible rate.
 
-Seconds per pair are medians, for planning without physics and for one simulation.
+Seconds per pair are medians: planning without physics, one nominal simulation, and the whole
+physics check of a plan (nominal, then the stress variants when it succeeds).
 """
 
 from __future__ import annotations
@@ -26,18 +29,39 @@ from collections import defaultdict
 import numpy as np
 
 
-def default_scene_table(robot_name: str) -> tuple[list, dict]:
+def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict | None = None) -> tuple[bool, bool]:
+    """(lifted in the nominal model, lifted under every stress variant too) for a kinematic
+    ``plan``; the seconds of one nominal run and of the whole check go to ``seconds``, the name
+    of the variant it first fails under to ``failed_under`` (a count)."""
+    from lfo.skill.plan import _simulate
+    from lfo.skill.simulate import Motion, simulate_motions
+
+    motions = [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
+    t = time.perf_counter()
+    nominal = simulate_motions(robot, hand_map, obj, scene, motions, plan.hand_closed, plan.hand_efforts)
+    seconds["simulate"].append(time.perf_counter() - t)
+    t = time.perf_counter()
+    verified = _simulate(robot, hand_map, obj, scene, plan.steps, plan.hand_closed, plan.hand_efforts)
+    seconds["check"].append(time.perf_counter() - t)
+    if failed_under is not None and verified.variants and not verified.variants[-1]["success"]:
+        failed_under[verified.variants[-1]["name"]] += 1
+    return nominal.success, verified.success
+
+
+def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
     from grasp_map.catalog import default_catalog
     from grasp_map.hand_map import hand_map_for
     from lfo.affordance import AffordanceDB
-    from lfo.skill.plan import _simulate, plan_skill
+    from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
     from robots.model import load_robot
 
     robot = load_robot(robot_name)
     hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
     per_type = defaultdict(lambda: [0, 0, 0])
-    seconds = {"plan": [], "simulate": []}
+    seconds = {"plan": [], "simulate": [], "check": []}
+    first = [0, 0]  # of the kinematic plans: lifted in the nominal model, also under the stress variants
+    failed_under = defaultdict(int)  # of those lifted in the nominal model: the variant each first fails under
     for key in db.keys():
         if key not in catalog:
             continue
@@ -47,19 +71,17 @@ def default_scene_table(robot_name: str) -> tuple[list, dict]:
             seconds["plan"].append(time.perf_counter() - t)
             lifted = False
             if kinematic.feasible:
-                t = time.perf_counter()
-                sim = _simulate(
-                    robot, hand_map, catalog[key], default_scene(), kinematic.steps, kinematic.hand_closed, kinematic.hand_efforts
-                )
-                seconds["simulate"].append(time.perf_counter() - t)
-                lifted = sim.success or plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick").feasible
-                # (the full planner simulates further candidates when the first one does not hold)
+                nominal, verified = _check(robot, hand_map, catalog[key], default_scene(), kinematic, seconds, failed_under)
+                first[0] += nominal
+                first[1] += verified
+                # the full planner simulates further candidates when the first one does not hold
+                lifted = verified or plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick").feasible
             counts = per_type[grasp]
             counts[0] += 1
             counts[1] += kinematic.feasible
             counts[2] += lifted
     rows = [(g, *c) for g, c in sorted(per_type.items())]
-    return rows, seconds
+    return rows, seconds, first, dict(failed_under)
 
 
 def random_placements(robot_name: str, n: int, seed: int) -> dict:
@@ -68,7 +90,7 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
     from grasp_map.catalog import default_catalog
     from grasp_map.hand_map import hand_map_for
     from lfo.affordance import AffordanceDB
-    from lfo.skill.plan import _simulate, plan_skill
+    from lfo.skill.plan import plan_skill
     from lfo.skill.scene import Scene
     from lfo_base.poses import yaw
     from robots.model import load_robot
@@ -77,7 +99,8 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
     hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
     keys = [k for k in db.keys() if k in catalog]
     rng = np.random.default_rng(seed)
-    kinematic_ok = simulated_ok = planner_ok = 0
+    kinematic_ok = nominal_ok = verified_ok = planner_ok = 0
+    seconds = {"simulate": [], "check": []}
     for _ in range(n):
         key = keys[rng.integers(len(keys))]
         grasp = db.entries[key].support[rng.integers(len(db.entries[key].support))]
@@ -86,10 +109,11 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
         kinematic = plan_skill(robot, hand_map, catalog[key], scene, grasp, "pick", physics=False)
         if kinematic.feasible:
             kinematic_ok += 1
-            sim = _simulate(robot, hand_map, catalog[key], scene, kinematic.steps, kinematic.hand_closed, kinematic.hand_efforts)
-            simulated_ok += sim.success
+            nominal, verified = _check(robot, hand_map, catalog[key], scene, kinematic, seconds)
+            nominal_ok += nominal
+            verified_ok += verified
         planner_ok += plan_skill(robot, hand_map, catalog[key], scene, grasp, "pick").feasible
-    return {"placements": n, "kinematic": kinematic_ok, "lifted": simulated_ok, "planner": planner_ok}
+    return {"placements": n, "kinematic": kinematic_ok, "nominal": nominal_ok, "lifted": verified_ok, "planner": planner_ok}
 
 
 def main() -> None:
@@ -99,21 +123,25 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     for name in args.robots.split(","):
-        rows, seconds = default_scene_table(name)
-        print(f"\n{name}, default scene, pick: pairs, reached and collision-free, also lifted in physics")
+        rows, seconds, first, failed_under = default_scene_table(name)
+        print(f"\n{name}, default scene, pick: pairs, reached and collision-free, also lifted in physics (every variant)")
         print(f"{'grasp type':20s} {'pairs':>5s} {'clear':>6s} {'lifted':>7s}")
         for grasp, pairs, clear, lifted in rows:
             print(f"{grasp:20s} {pairs:5d} {clear:6d} {lifted:7d}")
         total = [sum(r[i] for r in rows) for i in (1, 2, 3)]
         print(f"{'all':20s} {total[0]:5d} {total[1]:6d} {total[2]:7d}")
+        print(f"the kinematic planner's {total[1]} plans: {first[0]} lift in the nominal model, {first[1]} also under the stress variants")
+        for variant, count in failed_under.items():
+            print(f"  {count} of them fail first with {variant}")
         plan_s = statistics.median(seconds["plan"])
-        sim_s = statistics.median(seconds["simulate"]) if seconds["simulate"] else float("nan")
-        print(f"median seconds per pair: planning (no physics) {plan_s:.3f}, one simulation {sim_s:.3f}")
+        sim_s, check_s = (statistics.median(seconds[k]) if seconds[k] else float("nan") for k in ("simulate", "check"))
+        print(f"median seconds per pair: planning (no physics) {plan_s:.3f}, one simulation {sim_s:.3f}, the physics check {check_s:.3f}")
         placed = random_placements(name, args.placements, args.seed)
-        k, lifted, planner = placed["kinematic"], placed["lifted"], placed["planner"]
+        k, nominal, lifted, planner = (placed[key] for key in ("kinematic", "nominal", "lifted", "planner"))
+        share = lifted / k if k else float("nan")
         print(
-            f"{placed['placements']} random placements: {k} reached and collision-free, of which {lifted} lift in physics "
-            f"({(lifted / k if k else float('nan')):.0%}); the planner with physics calls {planner} feasible"
+            f"{placed['placements']} random placements: {k} reached and collision-free, of which {nominal} lift in the nominal "
+            f"model and {lifted} ({share:.0%}) also under the stress variants; the planner with physics calls {planner} feasible"
         )
 
 

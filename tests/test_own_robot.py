@@ -40,12 +40,12 @@ def test_the_readme_tutorial_runs_as_written(workdir):
         r = run_lfo(*args)
         assert r.returncode == 0, (args, r.stdout, r.stderr)
         assert "warning" not in r.stderr, (args, r.stderr)
-    record = yaml.safe_load((workdir / "ur10_apple.yaml").read_text())
+    record = yaml.safe_load((workdir / "ur10_banana.yaml").read_text())
     assert record["feasible"] and record["robot"]["name"] == "ur10_gripper"
     assert record["robot"]["file"] == ROBOT and len(record["robot"]["digest"]) == 64
     assert record["robot"]["hand"] == "parallel_gripper" and record["robot"]["tool_frame"] == "gripper_tcp"
     assert record["skills"][0]["grasp_hand"]["joint_names"] == ["finger_left_joint", "finger_right_joint"]
-    assert Image.open(workdir / "ur10_apple.png").size == (3 * 320, 320)
+    assert Image.open(workdir / "ur10_banana.png").size == (3 * 320, 320)
 
 
 def test_own_robot_through_every_command_with_json(workdir):
@@ -66,8 +66,8 @@ def test_own_robot_through_every_command_with_json(workdir):
 
 
 def test_render_says_when_the_robot_file_changed_and_finds_it_beside_the_record(workdir):
-    record = workdir / "apple.yaml"
-    args = ("teach", "--instruction", "Pick up the apple", "--grasp-type", "power_sphere", "--robot", ROBOT)
+    record = workdir / "banana.yaml"
+    args = ("teach", "--instruction", "Pick up the banana", "--grasp-type", "medium_wrap", "--robot", ROBOT)
     assert run_lfo(*args, "-o", str(record)).returncode == 0
     robot_file = workdir / ROBOT
     robot_file.write_text(robot_file.read_text().replace("shoulder_lift_joint: -1.4", "shoulder_lift_joint: -1.3"))
@@ -75,12 +75,12 @@ def test_render_says_when_the_robot_file_changed_and_finds_it_beside_the_record(
     assert r.returncode == 0 and "has changed since the record was made" in r.stderr, r.stderr
     moved = workdir / "elsewhere"
     shutil.copytree(workdir / "examples", moved / "examples")  # the record moves with its robot's files
-    shutil.move(str(record), moved / "apple.yaml")
+    shutil.move(str(record), moved / "banana.yaml")
     shutil.rmtree(workdir / "examples")  # the recorded path (relative to the cwd) is gone
-    r = run_lfo("render", str(moved / "apple.yaml"), "-o", str(moved / "a.png"), "--size", "64")
+    r = run_lfo("render", str(moved / "banana.yaml"), "-o", str(moved / "a.png"), "--size", "64")
     assert r.returncode == 0 and (moved / "a.png").exists(), r.stderr
     shutil.rmtree(moved / "examples")
-    r = run_lfo("render", str(moved / "apple.yaml"), "-o", str(moved / "a.png"), "--size", "64")
+    r = run_lfo("render", str(moved / "banana.yaml"), "-o", str(moved / "a.png"), "--size", "64")
     assert r.returncode == 3 and f"robot file {ROBOT} of the record does not exist" in r.stderr, r.stderr
 
 

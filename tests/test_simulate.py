@@ -6,13 +6,14 @@ import json
 import numpy as np
 import pytest
 
+from grasp_map.catalog import default_catalog
 from grasp_map.hand_map import hand_map_for
 from lfo.affordance import AffordanceDB
 from lfo.skill.record import Skill, record_object, record_scene, save_record
 from lfo.skill.scene import default_scene
-from lfo.skill.simulate import LIFT, simulate
+from lfo.skill.simulate import LIFT, MUJOCO_SOLREF, NOMINAL, SOLREF, STRESS, PhysicsScene, _volume, simulate
 from lfo.skill.teach import Teacher
-from lfo.skill.world import SkillWorld
+from lfo.skill.world import SkillWorld, object_primitives
 from robots.model import load_robot
 
 from conftest import run_lfo
@@ -114,11 +115,13 @@ def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
     assert not simulate_module.can_push_up(contacts([]))
 
 
-def test_flat_things_on_the_table_lift_a_spatula_by_its_handle_and_a_sponge_across_its_width(teacher):
+def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_refused_by_its_handle(teacher):
+    """The jaws on the spatula's round handle, 45 mm from its centre of mass: soft-finger contacts
+    hold it level, point contacts let it pivot about the line between them."""
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
-    assert spatula.feasible and spatula.skills[0].grip.startswith("handle"), spatula.skills[0].grip
-    pick = next(s for s in spatula.verification.physics.steps if s.skill is Skill.PICK)
-    assert pick.checks["lifted_m"] >= LIFT and pick.checks["moved_in_hand_m"] < 0.01
+    assert not spatula.feasible
+    reasons = [c.reason for c in spatula.rejected_candidates]
+    assert "in physics, with point contacts: PICK: the object rose 65 mm, not 80 (it turned 22 deg in the hand)" in reasons
     sponge = teacher.teach(None, "Pick up the sponge", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     # the catalog's edge grip is 14 mm thick but the jaws close along the 114 mm sponge: turned, 72 mm
     assert sponge.feasible and sponge.skills[0].grip.startswith("edge across 72 mm"), sponge.skills[0].grip
@@ -136,15 +139,42 @@ def test_the_allegro_hand_wraps_a_can_across_its_finger_bases_thumb_opposed_to_t
     assert physics.grasp_quality.epsilon > 0
 
 
-def test_the_allegro_hand_pinches_a_knife_handle_off_the_table_fingertips_opposed_to_the_thumb(teacher):
+def test_the_allegro_hand_pinches_a_banana_off_the_table_fingertips_opposed_to_the_thumb(teacher):
     """Palm down, index and middle straight out of the palm, the thumb reaching to their height:
-    the 12 mm fingertip spheres are the hand's lowest points and close across the 16 mm handle."""
-    record = teacher.teach(None, "Pick up the knife", "ur5_allegro", default_scene(), grasp_type="prismatic_2_finger").record
+    the 12 mm fingertip spheres are the hand's lowest points and close across the banana."""
+    record = teacher.teach(None, "Pick up the banana", "ur5_allegro", default_scene(), grasp_type="tripod").record
     assert record.feasible, record.rejected_candidates[0].reason
-    quality = record.verification.physics.grasp_quality
-    assert {"link_15.0_tip", "link_3.0_tip", "link_7.0_tip"} <= set(quality.links) and quality.epsilon > 0
-    pick = next(s for s in record.verification.physics.steps if s.skill is Skill.PICK)
+    physics = record.verification.physics
+    assert {"link_15.0_tip", "link_3.0_tip"} <= set(physics.grasp_quality.links) and physics.grasp_quality.epsilon > 0
+    pick = next(s for s in physics.steps if s.skill is Skill.PICK)
     assert pick.checks["lifted_m"] >= LIFT
+    assert [(v.name, v.success) for v in physics.variants] == [(v.name, True) for v in STRESS]
+
+
+def test_a_grasp_that_holds_only_in_the_nominal_physics_is_refused_naming_the_variant(teacher):
+    """The Allegro's fingertips meet the knife's 12 mm handle at its top edges: the 31 g knife
+    is lifted between stiff contacts, but with soft ones the stand-in (12 g at 500 kg/m^3) stays."""
+    record = teacher.teach(None, "Pick up the knife", "ur5_allegro", default_scene(), grasp_type="tripod").record
+    assert not record.feasible
+    reasons = {c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")}
+    expected = f"in physics, with {STRESS[1].name}: PICK: the object rose"
+    assert reasons and all(r.startswith(expected) for r in reasons), reasons
+
+
+def test_the_stress_variants_change_the_contacts_and_the_mass_as_they_say():
+    robot = load_robot("panda")
+    obj = default_catalog()["knife"]
+    volume = sum(_volume(p) for p in object_primitives(obj))
+    assert volume * 500.0 == pytest.approx(0.0118, abs=1e-4)  # against the knife's 31 g
+    for variant in (NOMINAL, *STRESS):
+        model = PhysicsScene(robot, hand_map_for(robot), obj, default_scene(), {}, variant).model
+        geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == model.body("object").id]
+        assert {int(model.geom_condim[g]) for g in geoms} == {4 if variant.torsional_friction else 3}
+        solref = MUJOCO_SOLREF if variant.soft_contacts else SOLREF
+        assert all(np.allclose(model.geom_solref[g], solref) for g in geoms), variant.name
+        mass = obj.mass_kg if variant.density is None else variant.density * volume
+        assert model.body("object").mass[0] == pytest.approx(mass, rel=1e-9), variant.name
+    assert [v.soft_contacts for v in STRESS] == [False, True] and STRESS[1].through_lift
 
 
 def test_a_place_ends_at_the_destination(teacher):
@@ -185,7 +215,7 @@ def test_feasible_plans_are_collision_free_sample_by_sample_when_checked_again(t
         assert at_grasp.distance >= 0, (key, at_grasp.describe())
 
 
-def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
+def test_cli_simulate_reports_exits_and_writes_frames_or_a_video(teacher, tmp_path):
     record = teacher.teach(None, "Pick up the apple", "panda", default_scene(), grasp_type="power_sphere").record
     path = save_record(record, tmp_path / "apple.yaml")
     r = run_lfo("simulate", str(path), "--json", "-o", str(tmp_path / "result.json"), "--frames", str(tmp_path / "f"))
@@ -198,7 +228,17 @@ def test_cli_simulate_reports_exits_and_writes_frames(teacher, tmp_path):
     (x, y, z), turn = record.object.pose.position, list(record.object.pose.quaternion_wxyz)
     same.write_text(f"pose: {[x, y, z, *turn]}\ntable_height: {record.object.table_height_m}\n")
     moved.write_text(f"pose: {[x, y + 0.12, z, *turn]}\ntable_height: {record.object.table_height_m}\n")
-    assert run_lfo("simulate", str(path), "--scene", str(same)).returncode == 0
+    r = run_lfo("simulate", str(path), "--scene", str(same), "--video", str(tmp_path / "apple.mp4"))
+    assert r.returncode == 0 and "under point contacts: ok" in r.stdout, r.stdout + r.stderr
+    import av
+
+    with av.open(str(tmp_path / "apple.mp4")) as video:
+        stream = video.streams.video[0]
+        pictures = [f.to_ndarray(format="rgb24") for f in video.decode(stream)]
+    assert stream.codec_context.name == "h264" and len(pictures) == len(list((tmp_path / "f").glob("frame_*.png")))
+    assert pictures[0].shape == (320, 320, 3) and pictures[0].std() > 10  # a picture, not a blank
+    r = run_lfo("simulate", str(path), "--video", str(tmp_path / "apple.avi"))
+    assert r.returncode == 2 and "expected a file name ending in .mp4" in r.stderr and not (tmp_path / "apple.avi").exists()
     r = run_lfo("simulate", str(path), "--scene", str(moved))
     assert r.returncode == 6 and "FAILED: GRASP: the hand closed without touching the object" in r.stdout, r.stdout
     failed = teacher.teach(None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type").record

@@ -452,16 +452,19 @@ def test_a_pinch_whose_open_hand_is_in_the_table_at_the_grasp_is_refused_without
 def test_a_wrap_around_a_short_standing_object_slides_up_it_out_of_the_table():
     """The Allegro's large-diameter wrap around the 82 mm mug: at the stated grip height its
     lowest finger is 28 mm in the table, so the wrap is raised until it clears it (the palm still
-    on the mug), collision-free all the way and lifting the mug in physics."""
+    on the mug), collision-free all the way. In physics it lifts the mug only while its contacts
+    resist a twist: with point contacts the mug slides out, and the pair is refused saying so."""
     robot = load_robot("ur5_allegro")
     hand_map = hand_map_for(robot)
     mug = default_catalog()["mug"]
-    plan = plan_skill(robot, hand_map, mug, default_scene(), "large_diameter", "pick")
+    plan = plan_skill(robot, hand_map, mug, default_scene(), "large_diameter", "pick", physics=False)
     assert plan.feasible, plan.rejected[:1]
     assert re.search(r"raised (\d+) mm", plan.candidate.grip), plan.candidate.grip
     palm = plan.candidate.pose * np.asarray(hand_map.frame.palm, dtype=float)
     stated = mug.grips["body"].center[2] + default_scene().pose.translation[2]
     assert stated + 0.02 < palm[2] < default_scene().pose.translation[2] + mug.size[2]
-    assert plan.clearance >= 0 and plan.simulation.success
-    pick = next(s for s in plan.simulation.steps if s.skill == "PICK")
-    assert pick.checks["lifted_m"] >= 0.08
+    assert plan.clearance >= 0
+    simulated = plan_skill(robot, hand_map, mug, default_scene(), "large_diameter", "pick")
+    assert not simulated.feasible
+    first = simulated.rejected[0]["reason"]
+    assert first.startswith("in physics, with point contacts: PICK: the object rose"), first

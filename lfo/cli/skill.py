@@ -94,7 +94,9 @@ def register(commands) -> None:
         "(object pose, table height, and the scene's object and destination when it names them)",
     )
     p.add_argument("-o", "--output", metavar="FILE.json", help="write the result as JSON")
-    p.add_argument("--frames", metavar="DIR", help="write PNG frames of the execution (10 per second) into DIR")
+    pictures = p.add_mutually_exclusive_group()
+    pictures.add_argument("--frames", metavar="DIR", help="write PNG frames of the execution (10 per second) into DIR")
+    pictures.add_argument("--video", metavar="FILE.mp4", help="write the execution as an H.264 video (10 frames per second)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run_simulate)
 
@@ -412,7 +414,7 @@ def run_export(args) -> int:
 
 
 def run_simulate(args) -> int:
-    if args.frames:
+    if args.frames or args.video:
         from lfo_base.gl import select_backend
 
         select_backend()  # before MuJoCo is imported: it reads MUJOCO_GL once
@@ -427,7 +429,7 @@ def run_simulate(args) -> int:
         from lfo.skill.scene import load_scene
 
         scene = load_scene(args.scene)
-    result = simulate_record(args.record, scene=scene, frames=args.frames, warn=warn)
+    result = simulate_record(args.record, scene=scene, frames=args.frames, video=args.video, warn=warn)
     data = result.to_dict()
     if args.output:
         import json
@@ -444,6 +446,8 @@ def run_simulate(args) -> int:
             f"grasp: {quality['contacts']} contact points on {', '.join(quality['links']) or 'no link'}, "
             f"epsilon {quality['epsilon']:.3f}; deepest contact {result.max_penetration_m * 1e3:.1f} mm"
         )
+        for variant in result.variants:
+            print(f"under {variant['name']}: " + ("ok" if variant["success"] else f"FAILED ({variant['reason']})"))
         print("success" if result.success else f"FAILED: {result.reason}")
     return 0 if result.success else EXIT_SIMULATION_FAILED
 

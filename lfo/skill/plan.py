@@ -370,14 +370,14 @@ def _time(robot, steps: list[PlannedStep]) -> None:
 
 def _simulate(robot, hand_map, obj, scene, steps: list[PlannedStep], hand_closed, efforts):
     """Execute the planned steps in MuJoCo physics (:mod:`lfo.skill.simulate`)."""
-    from lfo.skill.simulate import Motion, simulate_motions
+    from lfo.skill.simulate import Motion, verify_motions
 
     motions = []
     for step in steps:
         destination = step.params.get("destination_m")
         destination = None if destination is None else np.asarray(destination, dtype=float)
         motions.append(Motion(step.skill, step.times, np.asarray(step.path), destination))
-    return simulate_motions(robot, hand_map, obj, scene, motions, hand_closed, efforts)
+    return verify_motions(robot, hand_map, obj, scene, motions, hand_closed, efforts)
 
 
 def _grasp_step(candidate: GraspCandidate) -> PlannedStep:

@@ -371,8 +371,17 @@ class PhysicsStep(FileModel):
     checks: dict[Name, Number | StrictBool] = {}
 
 
+class PhysicsVariantOutcome(FileModel):
+    """The execution under one of the physics model's stress variants (:data:`lfo.skill.simulate.STRESS`)."""
+
+    name: StrictStr
+    success: StrictBool
+    reason: StrictStr | None = None
+
+
 class PhysicsCheck(FileModel):
-    """The record executed in MuJoCo physics (:mod:`lfo.skill.simulate`)."""
+    """The record executed in MuJoCo physics (:mod:`lfo.skill.simulate`): the nominal model's
+    outcome, and the stress variants run after a nominal success (``success`` needs them all)."""
 
     success: StrictBool
     reason: StrictStr | None
@@ -381,6 +390,7 @@ class PhysicsCheck(FileModel):
     seconds_simulated: NonNegative
     grasp_quality: GraspQuality
     steps: list[PhysicsStep]
+    variants: list[PhysicsVariantOutcome] = []
 
 
 class Verification(FileModel):

@@ -13,6 +13,11 @@ presses with its efforts) until the release. After the lift the arm holds still 
 :data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
 contacts nobody planned (links other than the hand's contact links on the object, the robot
 on the table).
+
+The physics is a model, and another checker's differs: :func:`verify_motions` runs the
+nominal model, then each of :data:`STRESS` (point contacts, without the soft finger's torsional
+friction; MuJoCo's default soft point contacts with the stand-in at 500 kg/m^3 instead of its
+catalog mass, through the lift), and an execution succeeds only when it succeeds under all.
 """
 
 from __future__ import annotations
@@ -44,6 +49,43 @@ ARM_KP, HAND_KP = 4000.0, 20.0  # N m/rad (N/m): position servo stiffness of arm
 DEFAULT_DENSITY = 500.0  # kg/m^3, for objects the catalog gives no mass
 # Stiff contacts on the object: MuJoCo's default (0.02 s) lets light fingers sink centimetres into it.
 SOLREF, SOLIMP = (0.004, 1.0), (0.95, 0.99, 0.001, 0.5, 2.0)
+TORSION = 0.005  # m: torsional friction of a soft contact (condim 4): a pad's resistance to a twist
+
+
+@dataclass(frozen=True)
+class PhysicsVariant:
+    """One version of the physics model an execution is checked under.
+
+    ``torsional_friction``: soft-finger contacts on the object (condim 4) or point contacts
+    (condim 3, MuJoCo's default), which cannot resist a twist about their normal;
+    ``soft_contacts``: MuJoCo's default contact softness on the object instead of
+    :data:`SOLREF` / :data:`SOLIMP` (its contacts sink millimetres, so their depth is not
+    judged); ``density``: the object's mass from its stand-in's volume at this density (kg/m^3)
+    instead of the catalog's; ``through_lift``: judge the execution only up to the end of its
+    first PICK.
+    """
+
+    name: str
+    torsional_friction: bool = True
+    soft_contacts: bool = False
+    density: float | None = None
+    through_lift: bool = False
+
+
+NOMINAL = PhysicsVariant("nominal")
+# Point contacts; and the setup of an outside check that builds the scene from the URDF and the
+# stand-in with MuJoCo's defaults: soft point contacts, a solid stand-in of 500 kg/m^3.
+STRESS = (
+    PhysicsVariant("point contacts", torsional_friction=False),
+    PhysicsVariant(
+        "soft point contacts, the stand-in at 500 kg/m^3",
+        torsional_friction=False,
+        soft_contacts=True,
+        density=500.0,
+        through_lift=True,
+    ),
+)
+MUJOCO_SOLREF, MUJOCO_SOLIMP = (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's defaults
 
 
 @dataclass
@@ -68,6 +110,7 @@ class Simulation:
     object_poses: list[pin.SE3]  # at the end of each step
     seconds_simulated: float
     grasp_quality: dict = field(default_factory=lambda: {"contacts": 0, "links": [], "epsilon": 0.0})
+    variants: list[dict] = field(default_factory=list)  # {name, success, reason} of each :data:`STRESS` run
 
     def to_dict(self) -> dict:
         return {
@@ -78,13 +121,14 @@ class Simulation:
             "unexpected_contacts": self.unexpected_contacts,
             "seconds_simulated": round(self.seconds_simulated, 3),
             "steps": [{"skill": s.skill, "ok": s.ok, "problem": s.problem, **s.checks} for s in self.steps],
+            "variants": self.variants,
         }
 
 
 class PhysicsScene:
     """The MuJoCo model of a record's robot, table and object, ready to run."""
 
-    def __init__(self, robot, hand_map, obj, scene, efforts: dict[str, float]):
+    def __init__(self, robot, hand_map, obj, scene, efforts: dict[str, float], variant: PhysicsVariant = NOMINAL):
         from robots.model import exclude_disabled_collisions, joint_addresses, mujoco_body, qpos_indices, robot_spec
 
         mujoco = import_mujoco()
@@ -96,16 +140,16 @@ class PhysicsScene:
         for body in spec.bodies:
             body.gravcomp = 1.0
         for geom in spec.geoms:
-            geom.friction = [FRICTION, 0.005, 0.0001]
+            geom.friction = [FRICTION, TORSION, 0.0001]
             geom.rgba = [0.75, 0.75, 0.78, 1.0]
         for joint in spec.joints:
             joint.damping, joint.frictionloss, joint.armature = [0.5, 0.0, 0.0], 0.0, 0.01
         exclude_disabled_collisions(spec, robot.spec.disabled_collisions, prefix)
         self._add_actuators(spec, robot, prefix, efforts, mujoco)
-        self._add_table_and_object(spec, obj, scene, mujoco)
+        self._add_table_and_object(spec, obj, scene, variant, mujoco)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
-        self.robot, self.scene, self._mj = robot, scene, mujoco
+        self.robot, self.scene, self.variant, self._mj = robot, scene, variant, mujoco
         self.qpos_of, self.q_of = qpos_indices(robot, joint_addresses(self.model, robot.spec, prefix))
         self.object_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, OBJECT)
         self.tool_body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, mujoco_body(spec, robot.spec.tool_frame, prefix))
@@ -132,7 +176,7 @@ class PhysicsScene:
             actuator.forcelimited = True
             actuator.forcerange = [-limit, limit]
 
-    def _add_table_and_object(self, spec, obj, scene, mujoco) -> None:
+    def _add_table_and_object(self, spec, obj, scene, variant: PhysicsVariant, mujoco) -> None:
         for fixed in (table_obstacle(scene), *scene_obstacles(scene)):  # the table, and the scene's other objects
             for i, primitive in enumerate(fixed.primitives):
                 pose = fixed.pose * primitive.pose
@@ -142,7 +186,7 @@ class PhysicsScene:
                     size=[*primitive.size, 0.0, 0.0][:3],
                     pos=pose.translation.tolist(),
                     quat=quaternion_wxyz(pose).tolist(),
-                    friction=[FRICTION, 0.005, 0.0001],
+                    friction=[FRICTION, TORSION, 0.0001],
                     rgba=[0.55, 0.42, 0.3, 1.0] if fixed.name == TABLE else [0.75, 0.75, 0.7, 1.0],
                 )
         add_light(spec.worldbody)
@@ -152,7 +196,8 @@ class PhysicsScene:
         body.add_freejoint(name=f"{OBJECT}/free")
         primitives = object_primitives(obj)
         volumes = np.array([_volume(p) for p in primitives])
-        mass = obj.mass_kg if obj.mass_kg is not None else DEFAULT_DENSITY * volumes.sum()
+        density = variant.density or (None if obj.mass_kg is not None else DEFAULT_DENSITY)
+        mass = obj.mass_kg if density is None else density * volumes.sum()
         for i, (primitive, volume) in enumerate(zip(primitives, volumes, strict=True)):
             body.add_geom(
                 name=f"{OBJECT}/{i}",
@@ -161,10 +206,10 @@ class PhysicsScene:
                 pos=primitive.pose.translation.tolist(),
                 quat=quaternion_wxyz(primitive.pose).tolist(),
                 mass=float(mass * volume / volumes.sum()),
-                friction=[FRICTION, 0.005, 0.0001],
-                condim=4,
-                solref=list(SOLREF),
-                solimp=list(SOLIMP),
+                friction=[FRICTION, TORSION, 0.0001],
+                condim=4 if variant.torsional_friction else 3,
+                solref=list(MUJOCO_SOLREF if variant.soft_contacts else SOLREF),
+                solimp=list(MUJOCO_SOLIMP if variant.soft_contacts else SOLIMP),
                 rgba=[0.85, 0.2, 0.2, 1.0],
             )
 
@@ -181,6 +226,10 @@ class PhysicsScene:
     def object_pose(self) -> pin.SE3:
         """The object's frame in the robot base frame, now."""
         return self._pose(self.object_body)
+
+    def object_centre(self) -> np.ndarray:
+        """The object's centre of mass in the robot base frame (m), now."""
+        return self.data.xipos[self.object_body].copy()
 
     def tool_pose(self) -> pin.SE3:
         """The robot's tool frame in the robot base frame, now."""
@@ -228,27 +277,60 @@ def simulate(record: SkillRecord, robot, hand_map, obj, scene, *, frames=None) -
     hand = record.grasp.grasp_hand
     closed = dict(zip(hand.joint_names, hand.positions, strict=True))
     efforts = {j: e for j, e in zip(hand.joint_names, hand.efforts or [], strict=False) if e > 0}
-    return simulate_motions(robot, hand_map, obj, scene, motions, closed, efforts, frames=frames)
+    return verify_motions(robot, hand_map, obj, scene, motions, closed, efforts, frames=frames)
+
+
+def verify_motions(
+    robot, hand_map, obj, scene, motions: list[Motion], closed: dict, efforts: dict, *, frames=None
+) -> Simulation:
+    """Execute ``motions`` as :func:`simulate_motions` does, then, if that succeeds, under each
+    of :data:`STRESS`: the nominal run's outcome, its ``variants`` filled in, and a failure
+    (``success`` false, the reason naming the variant) when any of them fails."""
+    result = simulate_motions(robot, hand_map, obj, scene, motions, closed, efforts, frames=frames)
+    if not result.success:
+        return result
+    for variant in STRESS:
+        run = simulate_motions(robot, hand_map, obj, scene, motions, closed, efforts, variant=variant)
+        result.variants.append({"name": variant.name, "success": run.success, "reason": run.reason})
+        if not run.success:
+            result.success, result.reason = False, f"with {variant.name}: {run.reason}"
+            break
+    return result
 
 
 def simulate_motions(
-    robot, hand_map, obj, scene, motions: list[Motion], closed: dict, efforts: dict, *, frames=None
+    robot,
+    hand_map,
+    obj,
+    scene,
+    motions: list[Motion],
+    closed: dict,
+    efforts: dict,
+    *,
+    frames=None,
+    variant: PhysicsVariant = NOMINAL,
 ) -> Simulation:
     """Execute ``motions`` (GRASP first) with the hand commanded to ``closed`` (joint: rad or m)
-    from the grasp to the release, within ``efforts`` (joint: N or N m). ``frames``, a folder,
-    gets a PNG picture of the scene every 0.1 s."""
-    physics = PhysicsScene(robot, hand_map, obj, scene, efforts)
+    from the grasp to the release, within ``efforts`` (joint: N or N m), in the ``variant`` of
+    the physics. ``frames``, a folder, gets a PNG picture of the scene every 0.1 s; a path ending
+    in ``.mp4`` gets them as a video."""
+    if variant.through_lift:
+        lifts = [i for i, m in enumerate(motions) if m.skill is Skill.PICK]
+        motions = motions[: lifts[0] + 1] if lifts else motions
+    physics = PhysicsScene(robot, hand_map, obj, scene, efforts, variant)
     run = _Run(physics, motions, robot.with_hand(robot.home, closed))
     if frames is None:
         return run.execute()
-    with _Frames(physics, frames) as camera:
+    sink = _Mp4(frames) if frames.suffix == ".mp4" else _PngFolder(frames)
+    with _Frames(physics, sink) as camera:
         run.on_tick = camera.capture
         return run.execute()
 
 
-def simulate_record(path, *, scene=None, frames=None, warn=None) -> Simulation:
+def simulate_record(path, *, scene=None, frames=None, video=None, warn=None) -> Simulation:
     """Load the record at ``path`` with its robot (as :func:`lfo.skill.record.record_robot` finds it),
-    hand map, object and scene, and execute it; ``frames``, a folder, gets PNG pictures.
+    hand map, object and scene, and execute it; ``frames``, a folder, gets PNG pictures, or
+    ``video``, a ``.mp4`` file, a video (H.264, 10 frames per second).
 
     ``scene``, a scene file's :class:`lfo.skill.scene.Scene`, replaces the record's: the same
     trajectories run against the object where (and, when the scene names one, what) the scene
@@ -257,6 +339,7 @@ def simulate_record(path, *, scene=None, frames=None, warn=None) -> Simulation:
     from grasp_map.hand_map import hand_map_for
     from lfo.skill.record import load_record, record_object, record_robot, record_scene
 
+    pictures = _pictures(frames, video)
     record = load_record(path)
     robot = record_robot(record, path, warn)
     obj, recorded = record_object(record), record_scene(record)
@@ -264,16 +347,28 @@ def simulate_record(path, *, scene=None, frames=None, warn=None) -> Simulation:
         obj = _scene_object(scene, obj)
         destination = scene.destination if scene.destination is not None else recorded.destination
         scene = replace(scene, destination=destination)
-    if frames is not None:
-        from pathlib import Path
+    return simulate(record, robot, hand_map_for(robot), obj, scene or recorded, frames=pictures)
 
-        from lfo_base.errors import InputError
 
-        frames = Path(frames)
-        if frames.exists() and not frames.is_dir():
-            raise InputError(f"--frames {frames}: exists and is not a folder")
-        frames.mkdir(parents=True, exist_ok=True)
-    return simulate(record, robot, hand_map_for(robot), obj, scene or recorded, frames=frames)
+def _pictures(frames, video):
+    """Where the pictures go: the ``frames`` folder (made), the ``video`` file (checked), or None."""
+    from pathlib import Path
+
+    from lfo_base.atomic import check_writable
+    from lfo_base.errors import InputError
+
+    if video is not None:
+        video = Path(video)
+        if video.suffix != ".mp4":
+            raise InputError(f"--video {video}: expected a file name ending in .mp4")
+        return check_writable(video)
+    if frames is None:
+        return None
+    frames = Path(frames)
+    if frames.exists() and not frames.is_dir():
+        raise InputError(f"--frames {frames}: exists and is not a folder")
+    frames.mkdir(parents=True, exist_ok=True)
+    return frames
 
 
 def _scene_object(scene, recorded):
@@ -289,10 +384,11 @@ def _scene_object(scene, recorded):
 
 
 class _Frames:
-    """PNG pictures of a physics scene, written as the simulation runs (every 0.1 s of it)."""
+    """Pictures of a physics scene as the simulation runs (every 0.1 s of it), given to ``sink``
+    (:class:`_PngFolder` or :class:`_Mp4`)."""
 
-    def __init__(self, physics: PhysicsScene, folder, size: int = 320):
-        self.physics, self.folder, self.size, self.count, self.next = physics, folder, size, 0, 0.0
+    def __init__(self, physics: PhysicsScene, sink, size: int = 320):
+        self.physics, self.sink, self.size, self.next = physics, sink, size, 0.0
 
     def __enter__(self):
         mj = self.physics._mj
@@ -303,23 +399,71 @@ class _Frames:
         return self
 
     def capture(self) -> None:
+        if self.physics.data.time + 1e-9 < self.next:
+            return
+        self.next += 1.0 / FRAME_RATE
+        self.renderer.update_scene(self.physics.data, camera=self.camera)
+        self.sink.add(self.renderer.render())
+
+    def __exit__(self, kind, *exc) -> None:
+        self.renderer.close()
+        if kind is None:
+            self.sink.finish()
+
+
+FRAME_RATE = 10  # pictures per simulated second: a video plays in real time
+
+
+class _PngFolder:
+    """Numbered PNG files in a folder, each written atomically."""
+
+    def __init__(self, folder):
+        self.folder, self.count = folder, 0
+
+    def add(self, image: np.ndarray) -> None:
         import io
 
         from PIL import Image
 
         from lfo_base.atomic import write_atomic
 
-        if self.physics.data.time + 1e-9 < self.next:
-            return
-        self.next += 0.1
-        self.renderer.update_scene(self.physics.data, camera=self.camera)
         buffer = io.BytesIO()
-        Image.fromarray(self.renderer.render()).save(buffer, format="PNG")
+        Image.fromarray(image).save(buffer, format="PNG")
         write_atomic(self.folder / f"frame_{self.count:05d}.png", buffer.getvalue(), backup=False)
         self.count += 1
 
-    def __exit__(self, *exc) -> None:
-        self.renderer.close()
+    def finish(self) -> None:
+        pass
+
+
+class _Mp4:
+    """An H.264 MP4 video (PyAV), encoded in memory and written atomically when the run is over."""
+
+    def __init__(self, path):
+        import io
+
+        import av
+
+        self.path, self.buffer = path, io.BytesIO()
+        self.container = av.open(self.buffer, mode="w", format="mp4")
+        self.stream = None
+
+    def add(self, image: np.ndarray) -> None:
+        import av
+
+        if self.stream is None:
+            self.stream = self.container.add_stream("libx264", rate=FRAME_RATE)
+            self.stream.height, self.stream.width = image.shape[:2]
+            self.stream.pix_fmt = "yuv420p"
+        self.container.mux(self.stream.encode(av.VideoFrame.from_ndarray(image, format="rgb24")))
+
+    def finish(self) -> None:
+        from lfo_base.atomic import write_atomic
+
+        if self.stream is not None:
+            self.container.mux(self.stream.encode(None))
+        self.container.close()
+        write_atomic(self.path, self.buffer.getvalue(), backup=False)
 
 
 class _Run:
@@ -350,7 +494,7 @@ class _Run:
             poses.append(p.object_pose())
             if not outcome.ok:
                 reason = f"{step.skill.value}: {outcome.problem}"
-        if reason is None and self.penetration > PENETRATION:
+        if reason is None and self.penetration > PENETRATION and not p.variant.soft_contacts:
             reason = f"a contact went {self.penetration * 1e3:.1f} mm deep ({self.deepest})"
         if reason is None and self.unexpected:
             reason = f"unplanned contact: {sorted(self.unexpected)[0]}"
@@ -408,10 +552,11 @@ class _Run:
             if not checks["released"]:
                 problem = "the hand went away with the object still in it"
             return False, StepOutcome(kind.value, problem is None, checks, problem)
-        in_hand = p.tool_pose().actInv(p.object_pose())
+        # the centre of mass in the hand: a ball spinning between two pads has not slipped
+        in_hand = p.tool_pose().actInv(p.object_centre())
         self._watch(HOLD if kind is Skill.PICK else 0.2)
         held = p.tool_pose().actInv(p.object_pose())
-        drift = float(np.linalg.norm(held.translation - in_hand.translation))
+        drift = float(np.linalg.norm(p.tool_pose().actInv(p.object_centre()) - in_hand))
         checks["moved_in_hand_m"] = round(drift, 4)
         if kind is Skill.PICK:
             rise = float(p.object_pose().translation[2] - self.start.translation[2])

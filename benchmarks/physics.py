@@ -101,6 +101,7 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
     rng = np.random.default_rng(seed)
     kinematic_ok = nominal_ok = verified_ok = planner_ok = 0
     seconds = {"simulate": [], "check": []}
+    failed_under = defaultdict(int)
     for _ in range(n):
         key = keys[rng.integers(len(keys))]
         grasp = db.entries[key].support[rng.integers(len(db.entries[key].support))]
@@ -109,11 +110,18 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
         kinematic = plan_skill(robot, hand_map, catalog[key], scene, grasp, "pick", physics=False)
         if kinematic.feasible:
             kinematic_ok += 1
-            nominal, verified = _check(robot, hand_map, catalog[key], scene, kinematic, seconds)
+            nominal, verified = _check(robot, hand_map, catalog[key], scene, kinematic, seconds, failed_under)
             nominal_ok += nominal
             verified_ok += verified
         planner_ok += plan_skill(robot, hand_map, catalog[key], scene, grasp, "pick").feasible
-    return {"placements": n, "kinematic": kinematic_ok, "nominal": nominal_ok, "lifted": verified_ok, "planner": planner_ok}
+    return {
+        "placements": n,
+        "kinematic": kinematic_ok,
+        "nominal": nominal_ok,
+        "lifted": verified_ok,
+        "planner": planner_ok,
+        "failed_under": dict(failed_under),
+    }
 
 
 def main() -> None:
@@ -143,6 +151,8 @@ def main() -> None:
             f"{placed['placements']} random placements: {k} reached and collision-free, of which {nominal} lift in the nominal "
             f"model and {lifted} ({share:.0%}) also under the stress variants; the planner with physics calls {planner} feasible"
         )
+        for variant, count in placed["failed_under"].items():
+            print(f"  {count} of them fail first with {variant}")
 
 
 if __name__ == "__main__":

@@ -339,9 +339,9 @@ def simulate_record(path, *, scene=None, frames=None, video=None, warn=None) -> 
     from grasp_map.hand_map import hand_map_for
     from lfo.skill.record import load_record, record_object, record_robot, record_scene
 
-    pictures = _pictures(frames, video)
     record = load_record(path)
     robot = record_robot(record, path, warn)
+    pictures = _pictures(frames, video)
     obj, recorded = record_object(record), record_scene(record)
     if scene is not None:
         obj = _scene_object(scene, obj)

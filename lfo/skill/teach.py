@@ -403,6 +403,22 @@ def build_record(
     return validate(data, "the new skill record")
 
 
+def _verified_line(verification) -> str:
+    """How the feasible plan was checked, in one line: collisions, and the physics and its variants."""
+    clearance = "" if verification.clearance_m is None else f" (clearance {verification.clearance_m * 1e3:.1f} mm)"
+    physics = verification.physics
+    if physics is None:
+        return f"checked: collision-free{clearance}; physics not simulated (--no-physics)"
+    pick = next((s for s in physics.steps if s.skill is Skill.PICK), None)
+    lifted = "" if pick is None or "lifted_m" not in pick.checks else f", lifted {pick.checks['lifted_m']:.3f} m"
+    quality = physics.grasp_quality
+    variants = f"; held under the stress variants too ({'; '.join(v.name for v in physics.variants)})" if physics.variants else ""
+    return (
+        f"checked: collision-free{clearance}; executed in physics{lifted}, {quality.contacts} contact points, "
+        f"epsilon {quality.epsilon:.3f}{variants}"
+    )
+
+
 def summary_lines(t: Teaching) -> list[str]:
     rec = t.record
     grasp = rec.grasp
@@ -424,6 +440,7 @@ def summary_lines(t: Teaching) -> list[str]:
             f"{[round(v, 2) for v in grasp.approach_direction]}, standoff {grasp.standoff_m} m; "
             f"skills {' -> '.join(s.skill.value for s in rec.skills)}"
         )
+        lines.append("  " + _verified_line(rec.verification))
     else:
         from lfo.skill.plan import furthest_reason
 

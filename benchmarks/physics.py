@@ -1,6 +1,7 @@
 """How many grasps hold: the default scene per grasp type, and random placements, on each robot.
 
     .venv/bin/python benchmarks/physics.py [--robots panda,ur5_allegro] [--placements 200] [--seed 0]
+    .venv/bin/python benchmarks/physics.py --compare-resume [--robots ...]
 
 Part 1, the default scene (the object 0.5 m in front, upright), every (object, grasp type)
 pair of the affordance support, planned for a pick: how many are reached and collision-free
@@ -14,6 +15,10 @@ random grasp type of its support) upright on the table at x in [0.35, 0.65] m, y
 [-0.25, 0.25] m, turned uniformly about z. For each: the kinematic planner's feasible
 rate, the simulated success of what it calls feasible (nominal, and with the stress variants),
 and the full planner's feasible rate.
+
+``--compare-resume`` instead runs each stress variant of every default-scene plan that lifts in
+the nominal model twice, from home and resumed where the physics check resumes it (just before
+the first touch), and compares the verdicts, the lifts and the seconds.
 
 Seconds per pair are medians: planning without physics, one nominal simulation, and the whole
 physics check of a plan (nominal, then the stress variants when it succeeds).
@@ -124,12 +129,57 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
     }
 
 
+def compare_resume(robot_name: str) -> None:
+    from grasp_map.catalog import default_catalog
+    from grasp_map.hand_map import hand_map_for
+    from lfo.affordance import AffordanceDB
+    from lfo.skill.plan import plan_skill
+    from lfo.skill.scene import default_scene
+    from lfo.skill.simulate import NOMINAL, STRESS, Motion, _execute
+    from robots.model import load_robot
+
+    robot = load_robot(robot_name)
+    hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+    same, swapped, lift_gap, seconds = 0, [], 0.0, {"from home": 0.0, "resumed": 0.0}
+    for key in (k for k in db.keys() if k in catalog):
+        for grasp in db.entries[key].support:
+            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
+            if not plan.feasible:
+                continue
+            motions = [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
+            args = (robot, hand_map, catalog[key], default_scene(), motions, plan.hand_closed, plan.hand_efforts)
+            nominal, resume = _execute(*args, NOMINAL, None)
+            if not nominal.success:
+                continue
+            for variant in STRESS:
+                runs = {}
+                for how, start in (("from home", None), ("resumed", resume)):
+                    t = time.perf_counter()
+                    runs[how] = _execute(*args, variant, None, start)[0]
+                    seconds[how] += time.perf_counter() - t
+                lifts = [next((s.checks.get("lifted_m", 0.0) for s in r.steps if s.skill == "PICK"), 0.0) for r in runs.values()]
+                lift_gap = max(lift_gap, abs(lifts[0] - lifts[1]))
+                if runs["from home"].success == runs["resumed"].success:
+                    same += 1
+                else:
+                    swapped.append(f"{key} {grasp} ({variant.name})")
+    print(f"\n{robot_name}: variant runs with the same verdict from home and resumed: {same} of {same + len(swapped)}")
+    for pair in swapped:
+        print(f"  verdict differs: {pair}")
+    print(f"largest difference of the lift: {lift_gap * 1e3:.1f} mm; seconds from home {seconds['from home']:.1f}, resumed {seconds['resumed']:.1f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robots", default="panda,ur5_allegro")
     parser.add_argument("--placements", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--compare-resume", action="store_true", help="compare variants resumed and run from home")
     args = parser.parse_args()
+    if args.compare_resume:
+        for name in args.robots.split(","):
+            compare_resume(name)
+        return
     for name in args.robots.split(","):
         rows, seconds, first, failed_under = default_scene_table(name)
         print(f"\n{name}, default scene, pick: pairs, reached and collision-free, also lifted in physics (every variant)")

@@ -9,9 +9,22 @@ import pytest
 from grasp_map.catalog import default_catalog
 from grasp_map.hand_map import hand_map_for
 from lfo.affordance import AffordanceDB
+from lfo.skill.plan import plan_skill
 from lfo.skill.record import Skill, record_object, record_scene, save_record
 from lfo.skill.scene import default_scene
-from lfo.skill.simulate import LIFT, MUJOCO_SOLREF, NOMINAL, SOLREF, STRESS, PhysicsScene, _volume, simulate
+from lfo.skill.simulate import (
+    LIFT,
+    MUJOCO_SOLREF,
+    NOMINAL,
+    SOLREF,
+    STRESS,
+    Motion,
+    PhysicsScene,
+    _execute,
+    _volume,
+    simulate,
+    simulate_motions,
+)
 from lfo.skill.teach import Teacher
 from lfo.skill.world import SkillWorld, object_primitives
 from robots.model import load_robot
@@ -175,6 +188,23 @@ def test_the_stress_variants_change_the_contacts_and_the_mass_as_they_say():
         mass = obj.mass_kg if variant.density is None else variant.density * volume
         assert model.body("object").mass[0] == pytest.approx(mass, rel=1e-9), variant.name
     assert [v.soft_contacts for v in STRESS] == [False, True] and STRESS[1].through_lift
+
+
+def test_a_variant_resumed_before_the_first_touch_runs_as_one_from_home():
+    """The variants start from the nominal run's state 0.3 s before the hand first touches the
+    object (until then only the robot moves, and the variants change the object alone)."""
+    robot = load_robot("panda")
+    hand_map, apple = hand_map_for(robot), default_catalog()["apple"]
+    plan = plan_skill(robot, hand_map, apple, default_scene(), "power_sphere", "pick", physics=False)
+    motions = [Motion(s.skill, s.times, np.asarray(s.path)) for s in plan.steps]
+    args = (robot, hand_map, apple, default_scene(), motions, plan.hand_closed, plan.hand_efforts)
+    nominal, resume = _execute(*args, NOMINAL, None)
+    assert nominal.success and resume is not None and resume.step == 0 and resume.time > 1.0  # the approach is skipped
+    for variant in STRESS:
+        whole, resumed = simulate_motions(*args, variant=variant), _execute(*args, variant, None, resume)[0]
+        assert resumed.success == whole.success and [s.skill for s in resumed.steps] == [s.skill for s in whole.steps]
+        lifts = [next(s.checks["lifted_m"] for s in r.steps if s.skill == "PICK") for r in (whole, resumed)]
+        assert lifts[0] == pytest.approx(lifts[1], abs=0.002), variant.name
 
 
 def test_a_place_ends_at_the_destination(teacher):

@@ -223,6 +223,13 @@ class PhysicsScene:
         """Aim every servo at the joint values of ``q`` (Pinocchio's order)."""
         self.data.ctrl[: len(self.q_of)] = np.asarray(q)[self.q_of]
 
+    def state(self) -> np.ndarray:
+        """MuJoCo's integration state (time, positions, velocities, controls, warm start), now."""
+        kind = self._mj.mjtState.mjSTATE_INTEGRATION
+        state = np.empty(self._mj.mj_stateSize(self.model, kind))
+        self._mj.mj_getState(self.model, self.data, state, kind)
+        return state
+
     def object_pose(self) -> pin.SE3:
         """The object's frame in the robot base frame, now."""
         return self._pose(self.object_body)
@@ -285,12 +292,17 @@ def verify_motions(
 ) -> Simulation:
     """Execute ``motions`` as :func:`simulate_motions` does, then, if that succeeds, under each
     of :data:`STRESS`: the nominal run's outcome, its ``variants`` filled in, and a failure
-    (``success`` false, the reason naming the variant) when any of them fails."""
-    result = simulate_motions(robot, hand_map, obj, scene, motions, closed, efforts, frames=frames)
+    (``success`` false, the reason naming the variant) when any of them fails.
+
+    The variants start where the nominal run was :data:`RESUME_MARGIN` s before the robot
+    first touched the object: until then only the robot moves, and it moves as in the nominal
+    run (the variants change the object alone).
+    """
+    result, resume = _execute(robot, hand_map, obj, scene, motions, closed, efforts, NOMINAL, frames)
     if not result.success:
         return result
     for variant in STRESS:
-        run = simulate_motions(robot, hand_map, obj, scene, motions, closed, efforts, variant=variant)
+        run, _ = _execute(robot, hand_map, obj, scene, motions, closed, efforts, variant, None, resume)
         result.variants.append({"name": variant.name, "success": run.success, "reason": run.reason})
         if not run.success:
             result.success, result.reason = False, f"with {variant.name}: {run.reason}"
@@ -314,17 +326,22 @@ def simulate_motions(
     from the grasp to the release, within ``efforts`` (joint: N or N m), in the ``variant`` of
     the physics. ``frames``, a folder, gets a PNG picture of the scene every 0.1 s; a path ending
     in ``.mp4`` gets them as a video."""
+    return _execute(robot, hand_map, obj, scene, motions, closed, efforts, variant, frames)[0]
+
+
+def _execute(robot, hand_map, obj, scene, motions, closed, efforts, variant, frames, resume=None):
+    """(the outcome, where a run of the same motions on another variant may resume)."""
     if variant.through_lift:
         lifts = [i for i, m in enumerate(motions) if m.skill is Skill.PICK]
         motions = motions[: lifts[0] + 1] if lifts else motions
     physics = PhysicsScene(robot, hand_map, obj, scene, efforts, variant)
     run = _Run(physics, motions, robot.with_hand(robot.home, closed))
     if frames is None:
-        return run.execute()
+        return run.execute(resume), run.resume_point()
     sink = _Mp4(frames) if frames.suffix == ".mp4" else _PngFolder(frames)
     with _Frames(physics, sink) as camera:
         run.on_tick = camera.capture
-        return run.execute()
+        return run.execute(resume), run.resume_point()
 
 
 def simulate_record(path, *, scene=None, frames=None, video=None, warn=None) -> Simulation:
@@ -466,6 +483,21 @@ class _Mp4:
         write_atomic(self.path, self.buffer.getvalue(), backup=False)
 
 
+@dataclass(frozen=True)
+class _Resume:
+    """Where a run can be resumed: motion ``step`` at its tick ``tick``, the physics ``state``
+    (MuJoCo's integration state) at simulated ``time`` s."""
+
+    step: int
+    tick: int
+    time: float
+    state: np.ndarray
+
+
+RESUME_EVERY = 10  # ticks between kept states
+RESUME_MARGIN = 0.3  # s before the first touch: an object resting under other contacts settles first
+
+
 class _Run:
     """One execution: drives the servos along the motions and watches the object and the contacts."""
 
@@ -478,18 +510,28 @@ class _Run:
         self.pushes_up = False  # whether the contacts at the grasp can push the object up (:func:`can_push_up`)
         self.grasped = pin.SE3.Identity()  # the object in the tool frame once the hand has closed
         self.on_tick = None  # called after every servo tick (the frames' camera)
+        self.touched: float | None = None  # s: when the robot first touched the object
+        self.resume_points: list[_Resume] = []  # states before the first touch, every RESUME_EVERY ticks
+        self._object = physics.owner_names.index(OBJECT)
 
-    def execute(self) -> Simulation:
+    def execute(self, resume: _Resume | None = None) -> Simulation:
+        """Run the motions from home, or from ``resume`` (a state of a run of the same motions on
+        the same robot, taken before the robot touched the object)."""
         p = self.physics
-        p.set_q(self.motions[0].positions[0])
-        p._mj.mj_forward(p.model, p.data)
-        self._watch(SETTLE)
+        first, start_tick = 0, 0
+        if resume is None:
+            p.set_q(self.motions[0].positions[0])
+            p._mj.mj_forward(p.model, p.data)
+            self._watch(SETTLE)
+        else:
+            p._mj.mj_setState(p.model, p.data, resume.state, p._mj.mjtState.mjSTATE_INTEGRATION)
+            first, start_tick = resume.step, resume.tick
         outcomes, poses, reason = [], [], None
         holding = False
-        for step in self.motions:
+        for index, step in enumerate(self.motions[first:], start=first):
             if reason is not None:
                 break
-            holding, outcome = self._play(step, holding)
+            holding, outcome = self._play(index, step, holding, start_tick if index == first else 0)
             outcomes.append(outcome)
             poses.append(p.object_pose())
             if not outcome.ok:
@@ -509,14 +551,25 @@ class _Run:
             self.quality,
         )
 
-    def _play(self, step, holding: bool) -> tuple[bool, StepOutcome]:
-        """Run one step; returns (holding afterwards, outcome)."""
+    def resume_point(self) -> _Resume | None:
+        """The latest kept state at least :data:`RESUME_MARGIN` s before the robot first touched
+        the object (None if it never did or touched it too soon)."""
+        if self.touched is None:
+            return None
+        kept = [r for r in self.resume_points if r.time <= self.touched - RESUME_MARGIN]
+        return kept[-1] if kept else None
+
+    def _play(self, index: int, step, holding: bool, start_tick: int = 0) -> tuple[bool, StepOutcome]:
+        """Run step ``index`` of the motions from its tick ``start_tick``; returns (holding afterwards, outcome)."""
         p = self.physics
         times, positions = step.times, step.positions
         change = _hand_change(positions, self.hand_index)  # when the hand closes (GRASP) or opens (RELEASE)
-        before = p.object_pose()
         hand = self.hand_index
-        for t in np.arange(0.0, times[-1] + TICK, TICK):
+        for tick, t in enumerate(np.arange(0.0, times[-1] + TICK, TICK)):
+            if tick < start_tick:
+                continue
+            if self.touched is None and tick % RESUME_EVERY == 0:
+                self.resume_points.append(_Resume(index, tick, float(p.data.time), p.state()))
             target = _interpolated(t, times, positions)
             if change is not None and step.skill is Skill.GRASP and t >= times[change - 1]:
                 ramp = min(1.0, (t - times[change - 1]) / DWELL)  # close at a finger's pace, not in one jump
@@ -527,9 +580,9 @@ class _Run:
             self._watch(TICK)
             if self.on_tick is not None:
                 self.on_tick()
-        return self._judge(step, before)
+        return self._judge(step)
 
-    def _judge(self, step, before: pin.SE3) -> tuple[bool, StepOutcome]:
+    def _judge(self, step) -> tuple[bool, StepOutcome]:
         """(holding afterwards, the step's outcome), after the step's motion."""
         p, kind = self.physics, step.skill
         checks: dict[str, float | bool] = {}
@@ -594,6 +647,8 @@ class _Run:
             watched = np.flatnonzero(kind != _IGNORED)
             if not len(watched):
                 continue
+            if self.touched is None and np.any((a[watched] == self._object) | (b[watched] == self._object)):
+                self.touched = float(data.time)
             deepest = watched[np.argmin(dist[watched])]
             if -dist[deepest] > self.penetration:
                 names = p.owner_names

@@ -95,8 +95,8 @@ def register(commands) -> None:
     )
     p.add_argument("-o", "--output", metavar="FILE.json", help="write the result as JSON")
     pictures = p.add_mutually_exclusive_group()
-    pictures.add_argument("--frames", metavar="DIR", help="write PNG frames of the execution (10 per second) into DIR")
-    pictures.add_argument("--video", metavar="FILE.mp4", help="write the execution as an H.264 video (10 frames per second)")
+    pictures.add_argument("--frames", metavar="DIR", help="write PNG frames of the nominal execution (10 per second) into DIR")
+    pictures.add_argument("--video", metavar="FILE.mp4", help="write the nominal execution as an H.264 video (10 frames per second)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run_simulate)
 

@@ -8,7 +8,8 @@ pair of the affordance support, planned for a pick: how many are reached and col
 along every path (the planner with ``physics=False``), and how many also lift in MuJoCo
 physics under the nominal model and every stress variant (the planner as ``lfo check-map``
 runs it), per grasp type; and how many of the kinematic planner's plans lift in the nominal
-model, and also under the stress variants (point contacts; the stand-in at 500 kg/m^3).
+model, and also under the stress variants (point contacts; soft point contacts with the stand-in
+at 500 kg/m^3).
 
 Part 2, ``--placements`` seeded random placements: a random object of the catalog (with a
 random grasp type of its support) upright on the table at x in [0.35, 0.65] m, y in

@@ -224,10 +224,11 @@ def calibrate(recognizer, fit_paths, heldout_paths, taxonomy, no_hand_paths=(), 
     held_given, held_given_logits = recognizer.features_and_logits(heldout.images)
     held_mirror, held_mirror_logits = recognizer.features_and_logits(mirrored(heldout.images))
     width = pooled_width(recognizer.network)
+    fit_both, held_both = np.concatenate([fit_given, fit_mirror]), np.concatenate([held_given, held_mirror])
     calibration = fit_calibration(
-        np.concatenate([fit_given, fit_mirror]),
+        fit_both,
         np.concatenate([fit.labels, fit.labels]),
-        np.concatenate([held_given, held_mirror]),
+        held_both,
         np.concatenate([held_given_logits, held_mirror_logits]),
         np.concatenate([heldout.labels, heldout.labels]),
         len(recognizer.classes),
@@ -240,11 +241,7 @@ def calibrate(recognizer, fit_paths, heldout_paths, taxonomy, no_hand_paths=(), 
     if no_hand_paths:
         empty = _load_sets(recognizer, no_hand_paths, taxonomy, progress, "no-hand")[0].images
         empty = np.concatenate([empty, mirrored(empty)])
-        calibration.presence = fit_presence(
-            np.concatenate([fit_given, fit_mirror]),
-            recognizer.features_and_logits(empty)[0],
-            np.concatenate([held_given, held_mirror]),
-        )
+        calibration.presence = fit_presence(fit_both, recognizer.features_and_logits(empty)[0], held_both)
         calibration.presence.info["no_hand_sets"] = _names(no_hand_paths)
     return calibration
 

@@ -608,8 +608,9 @@ class _Run:
         # the centre of mass in the hand: a ball spinning between two pads has not slipped
         in_hand = p.tool_pose().actInv(p.object_centre())
         self._watch(HOLD if kind is Skill.PICK else 0.2)
-        held = p.tool_pose().actInv(p.object_pose())
-        drift = float(np.linalg.norm(p.tool_pose().actInv(p.object_centre()) - in_hand))
+        tool = p.tool_pose()
+        held = tool.actInv(p.object_pose())
+        drift = float(np.linalg.norm(tool.actInv(p.object_centre()) - in_hand))
         checks["moved_in_hand_m"] = round(drift, 4)
         if kind is Skill.PICK:
             rise = float(p.object_pose().translation[2] - self.start.translation[2])

@@ -69,21 +69,19 @@ def main() -> None:
     db = AffordanceDB.shipped()
     tax = db.taxonomy
     print(f"model {model.source}: temperature {model.calibration.temperature:.3f}, threshold {model.calibration.threshold:.3f}")
-    rows = []
+    rows, empty_rows = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        for look in ("ycb", "ycb-varied", "ycb-mimic"):
+        # the looks with a hand, then the rendered scenes without it
+        for look in ("ycb", "ycb-varied", "ycb-mimic", "no-hand", "no-hand-empty"):
             folder = Path(tmp) / look
             render_set(look, args.per_pair, model.input_size, folder, seed=args.seed, workers=2, progress=False)
             items = scan_dataset(folder / "manifest.csv", tax).items
             data = load_set(items, model.classes, model.input_size, progress=False)
+            if look.startswith("no-hand"):
+                empty_rows.append((look, len(data.images), float(np.mean(~model.assess(data.images).reliable))))
+                continue
             objects = [i.object for i in items if i.grasp in model.classes]
             rows.append(_measure(look, model, data, objects, db, fuse_one, softmax, expected_calibration_error))
-        empty_rows = []
-        for look in ("no-hand", "no-hand-empty"):  # rendered scenes without the hand
-            folder = Path(tmp) / look
-            render_set(look, args.per_pair, model.input_size, folder, seed=args.seed, workers=2, progress=False)
-            images = load_set(scan_dataset(folder / "manifest.csv", tax).items, model.classes, model.input_size, progress=False).images
-            empty_rows.append((look, len(images), float(np.mean(~model.assess(images).reliable))))
     no_hand = no_hand_images(model.input_size, args.seed)
     evidence = model.assess(no_hand)
     print(f"\n{'set':12s} {'images':>6s} {'flagged':>8s} {'acc raw':>8s} {'kept':>6s} {'flagged':>8s} {'ECE raw':>8s} "

@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/physics.py [--robots panda,ur5_allegro] [--placements 200] [--seed 0]
     .venv/bin/python benchmarks/physics.py --compare-resume [--robots ...]
+    .venv/bin/python benchmarks/physics.py --solvers [--robots ...]
 
 Part 1, the default scene (the object 0.5 m in front, upright), every (object, grasp type)
 pair of the affordance support, planned for a pick: how many are reached and collision-free
@@ -21,6 +22,12 @@ and the full planner's feasible rate.
 the nominal model twice, from home and resumed where the physics check resumes it (just before
 the first touch), and compares the verdicts, the lifts and the seconds.
 
+``--solvers`` instead executes every plan the planner calls feasible in the default scene
+again, from home, with MuJoCo's solver set otherwise than the check sets it (its default
+friction: impratio 1, pyramidal cones; the robot without gravity compensation), and counts
+the executions that pass the whole check and those whose object merely ends 8 cm up (rise
+after the hold, as an outside check may judge).
+
 Seconds per pair are medians: planning without physics, one nominal simulation, and the whole
 physics check of a plan (nominal, then the stress variants when it succeeds).
 """
@@ -31,6 +38,7 @@ import argparse
 import statistics
 import time
 from collections import defaultdict
+from dataclasses import replace
 
 import numpy as np
 
@@ -170,13 +178,57 @@ def compare_resume(robot_name: str) -> None:
     print(f"largest difference of the lift: {lift_gap * 1e3:.1f} mm; seconds from home {seconds['from home']:.1f}, resumed {seconds['resumed']:.1f}")
 
 
+def solver_sensitivity(robot_name: str) -> None:
+    from grasp_map.catalog import default_catalog
+    from grasp_map.hand_map import hand_map_for
+    from lfo.affordance import AffordanceDB
+    from lfo.skill.plan import plan_skill
+    from lfo.skill.scene import default_scene
+    from lfo.skill.simulate import LIFT, NOMINAL, STRESS, Motion, simulate_motions
+    from robots.model import load_robot
+
+    soft = STRESS[1]
+    solvers = {
+        "impratio 1": replace(NOMINAL, name="impratio 1", impratio=1.0),
+        "impratio 1, pyramidal cones": replace(NOMINAL, name="pyramidal", impratio=1.0, cone="pyramidal"),
+        f"those and {soft.name}": replace(soft, impratio=1.0, cone="pyramidal"),
+        "robot not gravity-compensated": replace(NOMINAL, name="no gravcomp", robot_gravity_compensated=False),
+    }
+    robot = load_robot(robot_name)
+    hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+    feasible, passed, rose = 0, defaultdict(int), defaultdict(int)
+    for key in (k for k in db.keys() if k in catalog):
+        for grasp in db.entries[key].support:
+            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick")
+            if not plan.feasible:
+                continue
+            feasible += 1
+            motions = [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
+            for label, variant in solvers.items():
+                run = simulate_motions(
+                    robot, hand_map, catalog[key], default_scene(), motions, plan.hand_closed, plan.hand_efforts, variant=variant
+                )
+                pick = next((s for s in run.steps if s.skill == "PICK"), None)
+                passed[label] += run.success
+                rose[label] += pick is not None and pick.checks.get("lifted_m", 0.0) >= LIFT
+    print(f"\n{robot_name}: the {feasible} feasible plans of the default scene, executed with the solver set otherwise")
+    print(f"{'solver':60s} {'pass the check':>14s} {'end 8 cm up':>11s}")
+    for label in solvers:
+        print(f"{label:60s} {passed[label]:14d} {rose[label]:11d}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robots", default="panda,ur5_allegro")
     parser.add_argument("--placements", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--compare-resume", action="store_true", help="compare variants resumed and run from home")
+    parser.add_argument("--solvers", action="store_true", help="execute the feasible plans with other solver settings")
     args = parser.parse_args()
+    if args.solvers:
+        for name in args.robots.split(","):
+            solver_sensitivity(name)
+        return
     if args.compare_resume:
         for name in args.robots.split(","):
             compare_resume(name)

@@ -2,6 +2,8 @@
 and what the planner calls feasible is collision-free when checked again from the record."""
 
 import json
+import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -24,6 +26,7 @@ from lfo.skill.simulate import (
     _volume,
     simulate,
     simulate_motions,
+    solver_settings,
 )
 from lfo.skill.teach import Teacher
 from lfo.skill.world import SkillWorld, object_primitives
@@ -129,12 +132,12 @@ def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
 
 
 def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_refused_by_its_handle(teacher):
-    """The jaws on the spatula's round handle, 45 mm from its centre of mass: soft-finger contacts
-    hold it level, point contacts let it pivot about the line between them."""
+    """The jaws on the spatula's round handle, 45 mm from its centre of mass, cannot carry it up:
+    it pivots about the line between the pads and slides out."""
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert not spatula.feasible
     reasons = [c.reason for c in spatula.rejected_candidates]
-    assert "in physics, with point contacts: PICK: the object rose 65 mm, not 80 (it turned 22 deg in the hand)" in reasons
+    assert reasons and all(re.match(r"in physics, (with [^:]+: )?PICK: the object rose -?\d+ mm, not 80", r) for r in reasons), reasons
     sponge = teacher.teach(None, "Pick up the sponge", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     # the catalog's edge grip is 14 mm thick but the jaws close along the 114 mm sponge: turned, 72 mm
     assert sponge.feasible and sponge.skills[0].grip.startswith("edge across 72 mm"), sponge.skills[0].grip
@@ -166,12 +169,14 @@ def test_the_allegro_hand_pinches_a_banana_off_the_table_fingertips_opposed_to_t
 
 def test_a_grasp_that_holds_only_in_the_nominal_physics_is_refused_naming_the_variant(teacher):
     """The Allegro's fingertips meet the knife's 12 mm handle at its top edges: the 31 g knife
-    is lifted between stiff contacts, but with soft ones the stand-in (12 g at 500 kg/m^3) stays."""
+    is lifted between stiff soft-finger contacts, but point contacts let it turn, and with soft
+    ones the stand-in (12 g at 500 kg/m^3) stays."""
     record = teacher.teach(None, "Pick up the knife", "ur5_allegro", default_scene(), grasp_type="tripod").record
     assert not record.feasible
     reasons = {c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")}
-    expected = f"in physics, with {STRESS[1].name}: PICK: the object rose"
-    assert reasons and all(r.startswith(expected) for r in reasons), reasons
+    named = [f"in physics, with {variant.name}: PICK: the object rose" for variant in STRESS]
+    assert reasons and all(r.startswith(tuple(named)) for r in reasons), reasons
+    assert any(r.startswith(named[1]) for r in reasons), reasons
 
 
 def test_the_stress_variants_change_the_contacts_and_the_mass_as_they_say():
@@ -188,6 +193,32 @@ def test_the_stress_variants_change_the_contacts_and_the_mass_as_they_say():
         mass = obj.mass_kg if variant.density is None else variant.density * volume
         assert model.body("object").mass[0] == pytest.approx(mass, rel=1e-9), variant.name
     assert [v.soft_contacts for v in STRESS] == [False, True] and STRESS[1].through_lift
+
+
+def test_the_solver_settings_are_the_models_and_the_record_keeps_them(teacher):
+    """What a record says it was checked with is what the compiled model runs; a variant may
+    set MuJoCo's default friction (pyramidal cones, impratio 1) and leave the robot to gravity."""
+    import mujoco
+
+    robot, obj = load_robot("panda"), default_catalog()["apple"]
+    nominal = PhysicsScene(robot, hand_map_for(robot), obj, default_scene(), {}).model
+    settings = solver_settings()
+    assert nominal.opt.timestep == settings["timestep_s"] and nominal.opt.impratio == settings["impratio"] == 10.0
+    assert nominal.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC and settings["cone"] == "elliptic"
+    assert nominal.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    robot_bodies = [b for b in range(1, nominal.nbody) if b != nominal.body("object").id]
+    assert all(nominal.body_gravcomp[b] == 1.0 for b in robot_bodies) and nominal.body_gravcomp[nominal.body("object").id] == 0.0
+    defaults = replace(NOMINAL, name="defaults", cone="pyramidal", impratio=1.0, robot_gravity_compensated=False)
+    model = PhysicsScene(robot, hand_map_for(robot), obj, default_scene(), {}, defaults).model
+    assert model.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL and model.opt.impratio == 1.0
+    assert not model.body_gravcomp.any()
+    record = teacher.teach(None, "Pick up the apple", "panda", default_scene(), grasp_type="power_sphere").record
+    assert record.verification.physics.solver.model_dump() == {
+        **settings,
+        "friction": tuple(settings["friction"]),
+        "object_solref": tuple(settings["object_solref"]),
+        "object_solimp": tuple(settings["object_solimp"]),
+    }
 
 
 def test_a_variant_resumed_before_the_first_touch_runs_as_one_from_home():

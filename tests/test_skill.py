@@ -469,4 +469,4 @@ def test_a_wrap_around_a_short_standing_object_slides_up_it_out_of_the_table():
     simulated = plan_skill(robot, hand_map, mug, default_scene(), "large_diameter", "pick")
     assert not simulated.feasible
     first = simulated.rejected[0]["reason"]
-    assert re.match(r"in physics, with (point contacts|soft point contacts, .*): PICK: the object rose -?0 mm", first), first
+    assert re.match(r"in physics, with (point contacts|soft point contacts, .*): PICK: the object rose 0 mm", first), first

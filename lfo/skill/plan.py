@@ -24,7 +24,11 @@ from lfo.skill.world import TABLE, SkillWorld, object_primitives
 from lfo_base.errors import InputError
 from lfo_base.poses import rotation_about
 
-LIFT = 0.10  # m, along the detach direction
+# m: how far a PICK raises the object along the detach direction. The physics check asks for
+# 8 cm (lfo.skill.simulate.LIFT); the rest is margin for a grip that creeps, as held objects do
+# under MuJoCo's default friction solver (pyramidal cones, impratio 1): README, "Physics".
+LIFT = 0.15
+CLEAR = 0.10  # m: how far above its destination a carried object travels, and how far an OPEN pulls back
 BACK_OFF = (0.0, 0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips
 RAISE = (0.005, 0.01, 0.015, 0.02, 0.025, 0.03)  # m: how far a side wrap may slide up a standing object
 TOP_MARGIN = 0.005  # m: a raised wrap keeps the palm centre this far below the object's top
@@ -150,10 +154,10 @@ def _add_step(steps, skill, task, held, grasp, a, p, offset, side, destination) 
             PlannedStep(skill, {"detach_direction": UP.tolist(), "distance_m": LIFT}, [Waypoint("lift", held, "closed")])
         )
     elif skill is Skill.BRING:
-        held = _at(grasp, destination + offset + LIFT * UP)
+        held = _at(grasp, destination + offset + CLEAR * UP)
         steps.append(PlannedStep(skill, {"destination_m": destination.tolist()}, [Waypoint("carry", held, "closed")]))
     elif skill is Skill.PLACE:
-        above, held = _at(grasp, destination + offset + LIFT * UP), _at(grasp, destination + offset)
+        above, held = _at(grasp, destination + offset + CLEAR * UP), _at(grasp, destination + offset)
         steps.append(
             PlannedStep(
                 skill,
@@ -172,9 +176,9 @@ def _add_step(steps, skill, task, held, grasp, a, p, offset, side, destination) 
         steps.append(PlannedStep(skill, {"stroke_direction": side.tolist(), "stroke_m": WIPE_STROKE}, wps))
         held = grasp
     elif skill is Skill.OPEN:
-        held = _at(grasp, p - LIFT * a)
+        held = _at(grasp, p - CLEAR * a)
         steps.append(
-            PlannedStep(skill, {"detach_direction": (-a).tolist(), "distance_m": LIFT}, [Waypoint("pull", held, "closed")])
+            PlannedStep(skill, {"detach_direction": (-a).tolist(), "distance_m": CLEAR}, [Waypoint("pull", held, "closed")])
         )
     return held
 

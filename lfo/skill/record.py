@@ -34,6 +34,7 @@ from lfo_base.models import (
     Name,
     NonNegative,
     Number,
+    Positive,
     UnitQuaternion,
     UnitVec3,
     Vec3,
@@ -379,9 +380,28 @@ class PhysicsVariantOutcome(FileModel):
     reason: StrictStr | None = None
 
 
+class PhysicsSolver(FileModel):
+    """The MuJoCo settings the check ran with (:func:`lfo.skill.simulate.solver_settings`): what
+    another simulation must match to reproduce its verdict. Friction: sliding, torsional (m),
+    rolling (m); ``object_solref``: time constant (s), damping ratio; servo stiffness in
+    N m/rad (arm, hand) and N/m (prismatic finger)."""
+
+    engine: StrictStr
+    timestep_s: Positive
+    integrator: Literal["implicitfast", "implicit", "euler", "rk4"]
+    cone: Literal["elliptic", "pyramidal"]
+    impratio: Positive
+    robot_gravity_compensated: StrictBool
+    friction: tuple[NonNegative, NonNegative, NonNegative]
+    object_solref: tuple[Positive, Positive]
+    object_solimp: tuple[Number, Number, Number, Number, Number]
+    servo_kp: dict[Name, Positive]
+
+
 class PhysicsCheck(FileModel):
     """The record executed in MuJoCo physics (:mod:`lfo.skill.simulate`): the nominal model's
-    outcome, and the stress variants run after a nominal success (``success`` needs them all)."""
+    outcome, and the stress variants run after a nominal success (``success`` needs them all),
+    with the solver settings (absent in records written before they were kept)."""
 
     success: StrictBool
     reason: StrictStr | None
@@ -391,6 +411,7 @@ class PhysicsCheck(FileModel):
     grasp_quality: GraspQuality
     steps: list[PhysicsStep]
     variants: list[PhysicsVariantOutcome] = []
+    solver: PhysicsSolver | None = None
 
 
 class Verification(FileModel):

@@ -45,11 +45,15 @@ CARRY = 0.02  # m: how close to the destination a carried or placed object must 
 DROP = 0.01  # m: how far the object may move in the hand while held
 TURNED = math.radians(10.0)  # rad: a failed lift names a turn of the object in the hand past this
 PENETRATION = 0.005  # m: deeper contacts are a failure
-ARM_KP, HAND_KP = 4000.0, 20.0  # N m/rad (N/m): position servo stiffness of arm and hand joints
+ARM_KP, HAND_KP, FINGER_KP = 4000.0, 20.0, 2000.0  # position servo stiffness: arm, hand (N m/rad), prismatic finger (N/m)
+# Friction stiffer than the contact normals, as MuJoCo advises for grasping: with its default
+# (1) a held object creeps out of any grip, however hard it is squeezed (README, "Physics").
+IMPRATIO = 10.0
 DEFAULT_DENSITY = 500.0  # kg/m^3, for objects the catalog gives no mass
 # Stiff contacts on the object: MuJoCo's default (0.02 s) lets light fingers sink centimetres into it.
 SOLREF, SOLIMP = (0.004, 1.0), (0.95, 0.99, 0.001, 0.5, 2.0)
 TORSION = 0.005  # m: torsional friction of a soft contact (condim 4): a pad's resistance to a twist
+ROLLING = 0.0001  # m: rolling friction (MuJoCo's default; unused by condim 3 and 4 contacts)
 
 
 @dataclass(frozen=True)
@@ -62,7 +66,8 @@ class PhysicsVariant:
     :data:`SOLREF` / :data:`SOLIMP` (its contacts sink millimetres, so their depth is not
     judged); ``density``: the object's mass from its stand-in's volume at this density (kg/m^3)
     instead of the catalog's; ``through_lift``: judge the execution only up to the end of its
-    first PICK.
+    first PICK. ``cone``, ``impratio`` and ``robot_gravity_compensated`` set MuJoCo's solver
+    (no stress variant changes them: ``benchmarks/physics.py --solvers`` does).
     """
 
     name: str
@@ -70,6 +75,9 @@ class PhysicsVariant:
     soft_contacts: bool = False
     density: float | None = None
     through_lift: bool = False
+    cone: str = "elliptic"
+    impratio: float = IMPRATIO
+    robot_gravity_compensated: bool = True
 
 
 NOMINAL = PhysicsVariant("nominal")
@@ -122,7 +130,26 @@ class Simulation:
             "seconds_simulated": round(self.seconds_simulated, 3),
             "steps": [{"skill": s.skill, "ok": s.ok, "problem": s.problem, **s.checks} for s in self.steps],
             "variants": self.variants,
+            "solver": solver_settings(),
         }
+
+
+def solver_settings() -> dict:
+    """The MuJoCo settings every execution is checked with (the variants change only the
+    object's contacts and mass, :class:`PhysicsVariant`): what another simulation must match to
+    reproduce a verdict. Friction: sliding, torsional (m), rolling (m)."""
+    return {
+        "engine": f"mujoco {import_mujoco().__version__}",
+        "timestep_s": TIMESTEP,
+        "integrator": "implicitfast",
+        "cone": NOMINAL.cone,
+        "impratio": NOMINAL.impratio,
+        "robot_gravity_compensated": NOMINAL.robot_gravity_compensated,
+        "friction": [FRICTION, TORSION, ROLLING],
+        "object_solref": list(SOLREF),
+        "object_solimp": list(SOLIMP),
+        "servo_kp": {"arm": ARM_KP, "hand": HAND_KP, "prismatic_finger": FINGER_KP},
+    }
 
 
 class PhysicsScene:
@@ -133,14 +160,14 @@ class PhysicsScene:
 
         mujoco = import_mujoco()
         spec, prefix = robot_spec(robot.spec, geometry=True, inertia=True)
-        spec.option.timestep, spec.option.impratio = TIMESTEP, 10.0
-        spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+        spec.option.timestep, spec.option.impratio = TIMESTEP, variant.impratio
+        spec.option.cone = getattr(mujoco.mjtCone, f"mjCONE_{variant.cone.upper()}")
         spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
         contact_links = {link for link in hand_map.contact_links}
-        for body in spec.bodies:
-            body.gravcomp = 1.0
+        for body in spec.bodies:  # the robot's: the object comes later
+            body.gravcomp = 1.0 if variant.robot_gravity_compensated else 0.0
         for geom in spec.geoms:
-            geom.friction = [FRICTION, TORSION, 0.0001]
+            geom.friction = [FRICTION, TORSION, ROLLING]
             geom.rgba = [0.75, 0.75, 0.78, 1.0]
         for joint in spec.joints:
             joint.damping, joint.frictionloss, joint.armature = [0.5, 0.0, 0.0], 0.0, 0.01
@@ -169,7 +196,7 @@ class PhysicsScene:
             limit = efforts.get(name) if hand and name in efforts else float(model.effortLimit[model.idx_vs[j]])
             kp = HAND_KP if hand else ARM_KP
             if hand and model.joints[j].shortname().startswith("JointModelP"):
-                kp = 2000.0  # N/m: a prismatic finger
+                kp = FINGER_KP
             actuator = spec.add_actuator(name=f"servo/{name}", target=_joint(spec, name, prefix))
             actuator.trntype = mujoco.mjtTrn.mjTRN_JOINT
             actuator.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp) * (0.05 if hand else 1.0))
@@ -186,7 +213,7 @@ class PhysicsScene:
                     size=[*primitive.size, 0.0, 0.0][:3],
                     pos=pose.translation.tolist(),
                     quat=quaternion_wxyz(pose).tolist(),
-                    friction=[FRICTION, TORSION, 0.0001],
+                    friction=[FRICTION, TORSION, ROLLING],
                     rgba=[0.55, 0.42, 0.3, 1.0] if fixed.name == TABLE else [0.75, 0.75, 0.7, 1.0],
                 )
         add_light(spec.worldbody)
@@ -206,7 +233,7 @@ class PhysicsScene:
                 pos=primitive.pose.translation.tolist(),
                 quat=quaternion_wxyz(primitive.pose).tolist(),
                 mass=float(mass * volume / volumes.sum()),
-                friction=[FRICTION, TORSION, 0.0001],
+                friction=[FRICTION, TORSION, ROLLING],
                 condim=4 if variant.torsional_friction else 3,
                 solref=list(MUJOCO_SOLREF if variant.soft_contacts else SOLREF),
                 solimp=list(MUJOCO_SOLIMP if variant.soft_contacts else SOLIMP),
@@ -618,7 +645,7 @@ class _Run:
             turned = float(np.linalg.norm(pin.log3(self.grasped.rotation.T @ held.rotation)))
             checks["turned_in_hand_rad"] = round(turned, 4)  # since the hand closed: a grip that cannot hold its weight's torque
             if rise < LIFT:
-                problem = f"the object rose {rise * 1e3:.0f} mm, not {LIFT * 1e3:.0f}"
+                problem = f"the object rose {int(rise * 1e3)} mm, not {LIFT * 1e3:.0f}"  # 79.6 is not 80
                 if turned > TURNED:
                     problem += f" (it turned {math.degrees(turned):.0f} deg in the hand)"
                 elif not self.pushes_up and self.quality["contacts"]:
@@ -660,7 +687,7 @@ class _Run:
                 self.unexpected.add(" and ".join(sorted({p.owner_names[a[i]], p.owner_names[b[i]]})))
 
 
-LIFT_OFFSET = np.array([0.0, 0.0, 0.10])  # a brought object is held this far above the destination
+LIFT_OFFSET = np.array([0.0, 0.0, 0.10])  # a brought object is held this far above the destination (plan.CLEAR)
 
 
 def _hand_contacts(physics: PhysicsScene):

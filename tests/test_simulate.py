@@ -291,6 +291,7 @@ def test_cli_simulate_reports_exits_and_writes_frames_or_a_video(teacher, tmp_pa
     moved.write_text(f"pose: {[x, y + 0.12, z, *turn]}\ntable_height: {record.object.table_height_m}\n")
     r = run_lfo("simulate", str(path), "--scene", str(same), "--video", str(tmp_path / "apple.mp4"))
     assert r.returncode == 0 and "under point contacts: ok" in r.stdout, r.stdout + r.stderr
+    assert "implicitfast, 2 ms steps, elliptic friction cones, impratio 10" in r.stdout, r.stdout
     import av
 
     with av.open(str(tmp_path / "apple.mp4")) as video:

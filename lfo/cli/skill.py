@@ -448,6 +448,11 @@ def run_simulate(args) -> int:
         )
         for variant in result.variants:
             print(f"under {variant['name']}: " + ("ok" if variant["success"] else f"FAILED ({variant['reason']})"))
+        solver = data["solver"]
+        print(
+            f"solver: {solver['engine']}, {solver['integrator']}, {solver['timestep_s'] * 1e3:g} ms steps, "
+            f"{solver['cone']} friction cones, impratio {solver['impratio']:g}"
+        )
         print("success" if result.success else f"FAILED: {result.reason}")
     return 0 if result.success else EXIT_SIMULATION_FAILED
 

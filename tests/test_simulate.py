@@ -137,7 +137,8 @@ def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_ref
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert not spatula.feasible
     reasons = [c.reason for c in spatula.rejected_candidates]
-    assert reasons and all(re.match(r"in physics, (with [^:]+: )?PICK: the object rose -?\d+ mm, not 80", r) for r in reasons), reasons
+    lift_failed = r"in physics, (with [^:]+: )?PICK: the object (rose -?\d+ mm, not 80|slipped \d+ mm in the hand)"
+    assert reasons and all(re.match(lift_failed, r) for r in reasons), reasons
     sponge = teacher.teach(None, "Pick up the sponge", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     # the catalog's edge grip is 14 mm thick but the jaws close along the 114 mm sponge: turned, 72 mm
     assert sponge.feasible and sponge.skills[0].grip.startswith("edge across 72 mm"), sponge.skills[0].grip
@@ -169,12 +170,12 @@ def test_the_allegro_hand_pinches_a_banana_off_the_table_fingertips_opposed_to_t
 
 def test_a_grasp_that_holds_only_in_the_nominal_physics_is_refused_naming_the_variant(teacher):
     """The Allegro's fingertips meet the knife's 12 mm handle at its top edges: the 31 g knife
-    is lifted between stiff soft-finger contacts, but point contacts let it turn, and with soft
-    ones the stand-in (12 g at 500 kg/m^3) stays."""
+    is lifted between stiff soft-finger contacts, but point contacts let it turn or slip, and
+    with soft ones the stand-in (12 g at 500 kg/m^3) stays."""
     record = teacher.teach(None, "Pick up the knife", "ur5_allegro", default_scene(), grasp_type="tripod").record
     assert not record.feasible
     reasons = {c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")}
-    named = [f"in physics, with {variant.name}: PICK: the object rose" for variant in STRESS]
+    named = [f"in physics, with {variant.name}: PICK: the object " for variant in STRESS]
     assert reasons and all(r.startswith(tuple(named)) for r in reasons), reasons
     assert any(r.startswith(named[1]) for r in reasons), reasons
 
@@ -263,7 +264,7 @@ def test_feasible_plans_are_collision_free_sample_by_sample_when_checked_again(t
     no penetration of the table or of the robot itself, nothing but the contact links on the object."""
     robot = load_robot("panda")
     hand_map = hand_map_for(robot)
-    for key, grasp in [("apple", "power_sphere"), ("banana", "medium_wrap"), ("chip_can", "sphere_4_finger")]:
+    for key, grasp in [("apple", "power_sphere"), ("banana", "medium_wrap"), ("potted_meat_can", "sphere_4_finger")]:
         name = key.replace("_", " ")
         record = teacher.teach(None, f"Pick up the {name}", "panda", default_scene(), grasp_type=grasp).record
         assert record.feasible, (key, record.rejected_candidates[0].reason)

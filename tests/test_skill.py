@@ -454,8 +454,8 @@ def test_a_pinch_whose_open_hand_is_in_the_table_at_the_grasp_is_refused_without
 def test_a_wrap_around_a_short_standing_object_slides_up_it_out_of_the_table():
     """The Allegro's large-diameter wrap around the 82 mm mug: at the stated grip height its
     lowest finger is 28 mm in the table, so the wrap is raised until it clears it (the palm still
-    on the mug), collision-free all the way. In physics the nominal model lifts the mug; under
-    the stress variants the wrap lets it slide out, and the pair is refused saying so."""
+    on the mug), collision-free all the way. In physics the wrap lets the mug slide out (in the
+    nominal model or under a stress variant), and the pair is refused saying so."""
     robot = load_robot("ur5_allegro")
     hand_map = hand_map_for(robot)
     mug = default_catalog()["mug"]
@@ -469,4 +469,4 @@ def test_a_wrap_around_a_short_standing_object_slides_up_it_out_of_the_table():
     simulated = plan_skill(robot, hand_map, mug, default_scene(), "large_diameter", "pick")
     assert not simulated.feasible
     first = simulated.rejected[0]["reason"]
-    assert re.match(r"in physics, with (point contacts|soft point contacts, .*): PICK: the object rose 0 mm", first), first
+    assert re.match(r"in physics, (with (point contacts|soft point contacts, [^:]*): )?PICK: the object rose 0 mm", first), first

@@ -202,6 +202,9 @@ class PhysicsScene:
             actuator.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp) * (0.05 if hand else 1.0))
             actuator.forcelimited = True
             actuator.forcerange = [-limit, limit]
+            # the gravity compensation is the servo's too: the joint's effort limit bounds both
+            joint = spec.joint(_joint(spec, name, prefix))
+            joint.actgravcomp, joint.actfrclimited, joint.actfrcrange = True, True, [-limit, limit]
 
     def _add_table_and_object(self, spec, obj, scene, variant: PhysicsVariant, mujoco) -> None:
         for fixed in (table_obstacle(scene), *scene_obstacles(scene)):  # the table, and the scene's other objects

@@ -26,7 +26,7 @@ from lfo_base.poses import rotation_about
 
 # m: how far a PICK raises the object along the detach direction. The physics check asks for
 # 8 cm (lfo.skill.simulate.LIFT); the rest is margin for a grip that creeps, as held objects do
-# under MuJoCo's default friction solver (pyramidal cones, impratio 1): README, "Physics".
+# under MuJoCo's default friction solver (pyramidal cones, impratio 1): README, "Solver sensitivity".
 LIFT = 0.15
 CLEAR = 0.10  # m: how far above its destination a carried object travels, and how far an OPEN pulls back
 BACK_OFF = (0.0, 0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips

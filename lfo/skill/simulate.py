@@ -1,8 +1,8 @@
 """Executing a skill record in MuJoCo physics: does the grasp make contact, lift, hold, carry, let go?
 
-The scene: the robot's URDF collision geometry with its URDF masses, gravity compensated
-and driven by position actuators (arm joints within their URDF efforts, hand joints within
-the grasp map's efforts, the URDF's elsewhere; the URDF's joint damping and friction, which
+The scene: the robot's URDF collision geometry with its URDF masses, driven by position
+actuators that also compensate gravity (the two together within the arm joints' URDF efforts,
+the hand joints' grasp map efforts, the URDF's elsewhere; the URDF's joint damping and friction, which
 freeze the Allegro's fingers in MuJoCo, are replaced by light damping); the table as it is
 drawn; the object as a free body of its catalog mass (spread over its stand-in's parts by
 volume), friction :data:`FRICTION`. The arm follows the record's timed trajectory; the hand
@@ -47,7 +47,7 @@ TURNED = math.radians(10.0)  # rad: a failed lift names a turn of the object in 
 PENETRATION = 0.005  # m: deeper contacts are a failure
 ARM_KP, HAND_KP, FINGER_KP = 4000.0, 20.0, 2000.0  # position servo stiffness: arm, hand (N m/rad), prismatic finger (N/m)
 # Friction stiffer than the contact normals, as MuJoCo advises for grasping: with its default
-# (1) a held object creeps out of any grip, however hard it is squeezed (README, "Physics").
+# (1) a held object creeps out of any grip, however hard it is squeezed (README, "Solver sensitivity").
 IMPRATIO = 10.0
 DEFAULT_DENSITY = 500.0  # kg/m^3, for objects the catalog gives no mass
 # Stiff contacts on the object: MuJoCo's default (0.02 s) lets light fingers sink centimetres into it.

@@ -20,7 +20,7 @@ from grasp_map.grip_pose import hand_grip_axes
 from grasp_map.strategy import STANDOFF, GraspCandidate, grasp_candidates
 from lfo.skill.paths import Stop, colliding_links, follow, joints_between, path_clearance, poses_between
 from lfo.skill.record import Skill
-from lfo.skill.world import TABLE, SkillWorld, object_primitives
+from lfo.skill.world import CLEAR, TABLE, SkillWorld, object_primitives
 from lfo_base.errors import InputError
 from lfo_base.poses import rotation_about
 
@@ -28,7 +28,6 @@ from lfo_base.poses import rotation_about
 # 8 cm (lfo.skill.simulate.LIFT); the rest is margin for a grip that creeps, as held objects do
 # under MuJoCo's default friction solver (pyramidal cones, impratio 1): README, "Solver sensitivity".
 LIFT = 0.15
-CLEAR = 0.10  # m: how far above its destination a carried object travels, and how far an OPEN pulls back
 BACK_OFF = (0.0, 0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02)  # m: how far a pinch may hold the object nearer the fingertips
 RAISE = (0.005, 0.01, 0.015, 0.02, 0.025, 0.03)  # m: how far a side wrap may slide up a standing object
 TOP_MARGIN = 0.005  # m: a raised wrap keeps the palm centre this far below the object's top

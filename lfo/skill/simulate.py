@@ -31,7 +31,7 @@ import pinocchio as pin
 from lfo.skill.record import Skill, SkillRecord
 from lfo.skill.render import add_light, scene_camera
 from lfo.skill.timing import DWELL
-from lfo.skill.world import OBJECT, TABLE, object_primitives, scene_obstacles, table_obstacle
+from lfo.skill.world import CLEAR, OBJECT, TABLE, object_primitives, scene_obstacles, table_obstacle
 from lfo_base.mj import import_mujoco
 from lfo_base.poses import quaternion_wxyz
 
@@ -690,7 +690,7 @@ class _Run:
                 self.unexpected.add(" and ".join(sorted({p.owner_names[a[i]], p.owner_names[b[i]]})))
 
 
-LIFT_OFFSET = np.array([0.0, 0.0, 0.10])  # a brought object is held this far above the destination (plan.CLEAR)
+LIFT_OFFSET = np.array([0.0, 0.0, CLEAR])  # a brought object is held this far above the destination
 
 
 def _hand_contacts(physics: PhysicsScene):

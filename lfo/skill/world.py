@@ -19,6 +19,7 @@ from robots.collision import Clearance, Obstacle, Primitive, collision_world
 TABLE_HALF = (0.5, 0.6, 0.02)  # m: half sizes of the table box
 TABLE, OBJECT = "table", "object"
 TOUCH = 0.002  # m: how far the open hand's contact links may press into the object at the grasp pose
+CLEAR = 0.10  # m: how far above its destination a carried object travels (planned and checked), and how far an OPEN pulls back
 
 
 def table_obstacle(scene) -> Obstacle:

@@ -43,14 +43,37 @@ from dataclasses import replace
 import numpy as np
 
 
+def _setup(robot_name: str):
+    """(the robot, its hand map, the catalog, the shipped affordance database)."""
+    from grasp_map.catalog import default_catalog
+    from grasp_map.hand_map import hand_map_for
+    from lfo.affordance import AffordanceDB
+    from robots.model import load_robot
+
+    robot = load_robot(robot_name)
+    return robot, hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+
+
+def _pairs(db, catalog) -> list[tuple[str, str]]:
+    """Every (object, grasp type) of the support whose object the catalog has, in the database's order."""
+    return [(key, grasp) for key in db.keys() if key in catalog for grasp in db.entries[key].support]
+
+
+def _motions(plan) -> list:
+    """A plan's steps as the physics executes them."""
+    from lfo.skill.simulate import Motion
+
+    return [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
+
+
 def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict | None = None) -> tuple[bool, bool]:
     """(lifted in the nominal model, lifted under every stress variant too) for a kinematic
     ``plan``; the seconds of one nominal run and of the whole check go to ``seconds``, the name
     of the variant it first fails under to ``failed_under`` (a count)."""
     from lfo.skill.plan import _simulate
-    from lfo.skill.simulate import Motion, simulate_motions
+    from lfo.skill.simulate import simulate_motions
 
-    motions = [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
+    motions = _motions(plan)
     t = time.perf_counter()
     nominal = simulate_motions(robot, hand_map, obj, scene, motions, plan.hand_closed, plan.hand_efforts)
     seconds["simulate"].append(time.perf_counter() - t)
@@ -63,37 +86,29 @@ def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict 
 
 
 def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
-    from grasp_map.catalog import default_catalog
-    from grasp_map.hand_map import hand_map_for
-    from lfo.affordance import AffordanceDB
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
-    from robots.model import load_robot
 
-    robot = load_robot(robot_name)
-    hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+    robot, hand_map, catalog, db = _setup(robot_name)
     per_type = defaultdict(lambda: [0, 0, 0])
     seconds = {"plan": [], "simulate": [], "check": []}
     first = [0, 0]  # of the kinematic plans: lifted in the nominal model, also under the stress variants
     failed_under = defaultdict(int)  # of those lifted in the nominal model: the variant each first fails under
-    for key in db.keys():
-        if key not in catalog:
-            continue
-        for grasp in db.entries[key].support:
-            t = time.perf_counter()
-            kinematic = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
-            seconds["plan"].append(time.perf_counter() - t)
-            lifted = False
-            if kinematic.feasible:
-                nominal, verified = _check(robot, hand_map, catalog[key], default_scene(), kinematic, seconds, failed_under)
-                first[0] += nominal
-                first[1] += verified
-                # the full planner simulates further candidates when the first one does not hold
-                lifted = verified or plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick").feasible
-            counts = per_type[grasp]
-            counts[0] += 1
-            counts[1] += kinematic.feasible
-            counts[2] += lifted
+    for key, grasp in _pairs(db, catalog):
+        t = time.perf_counter()
+        kinematic = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
+        seconds["plan"].append(time.perf_counter() - t)
+        lifted = False
+        if kinematic.feasible:
+            nominal, verified = _check(robot, hand_map, catalog[key], default_scene(), kinematic, seconds, failed_under)
+            first[0] += nominal
+            first[1] += verified
+            # the full planner simulates further candidates when the first one does not hold
+            lifted = verified or plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick").feasible
+        counts = per_type[grasp]
+        counts[0] += 1
+        counts[1] += kinematic.feasible
+        counts[2] += lifted
     rows = [(g, *c) for g, c in sorted(per_type.items())]
     return rows, seconds, first, dict(failed_under)
 
@@ -101,16 +116,11 @@ def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
 def random_placements(robot_name: str, n: int, seed: int) -> dict:
     import pinocchio as pin
 
-    from grasp_map.catalog import default_catalog
-    from grasp_map.hand_map import hand_map_for
-    from lfo.affordance import AffordanceDB
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import Scene
     from lfo_base.poses import yaw
-    from robots.model import load_robot
 
-    robot = load_robot(robot_name)
-    hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+    robot, hand_map, catalog, db = _setup(robot_name)
     keys = [k for k in db.keys() if k in catalog]
     rng = np.random.default_rng(seed)
     kinematic_ok = nominal_ok = verified_ok = planner_ok = 0
@@ -139,39 +149,32 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
 
 
 def compare_resume(robot_name: str) -> None:
-    from grasp_map.catalog import default_catalog
-    from grasp_map.hand_map import hand_map_for
-    from lfo.affordance import AffordanceDB
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
-    from lfo.skill.simulate import NOMINAL, STRESS, Motion, _execute
-    from robots.model import load_robot
+    from lfo.skill.simulate import NOMINAL, STRESS, _execute
 
-    robot = load_robot(robot_name)
-    hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+    robot, hand_map, catalog, db = _setup(robot_name)
     same, swapped, lift_gap, seconds = 0, [], 0.0, {"from home": 0.0, "resumed": 0.0}
-    for key in (k for k in db.keys() if k in catalog):
-        for grasp in db.entries[key].support:
-            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
-            if not plan.feasible:
-                continue
-            motions = [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
-            args = (robot, hand_map, catalog[key], default_scene(), motions, plan.hand_closed, plan.hand_efforts)
-            nominal, resume = _execute(*args, NOMINAL, None)
-            if not nominal.success:
-                continue
-            for variant in STRESS:
-                runs = {}
-                for how, start in (("from home", None), ("resumed", resume)):
-                    t = time.perf_counter()
-                    runs[how] = _execute(*args, variant, None, start)[0]
-                    seconds[how] += time.perf_counter() - t
-                lifts = [next((s.checks.get("lifted_m", 0.0) for s in r.steps if s.skill == "PICK"), 0.0) for r in runs.values()]
-                lift_gap = max(lift_gap, abs(lifts[0] - lifts[1]))
-                if runs["from home"].success == runs["resumed"].success:
-                    same += 1
-                else:
-                    swapped.append(f"{key} {grasp} ({variant.name})")
+    for key, grasp in _pairs(db, catalog):
+        plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
+        if not plan.feasible:
+            continue
+        args = (robot, hand_map, catalog[key], default_scene(), _motions(plan), plan.hand_closed, plan.hand_efforts)
+        nominal, resume = _execute(*args, NOMINAL, None)
+        if not nominal.success:
+            continue
+        for variant in STRESS:
+            runs = {}
+            for how, start in (("from home", None), ("resumed", resume)):
+                t = time.perf_counter()
+                runs[how] = _execute(*args, variant, None, start)[0]
+                seconds[how] += time.perf_counter() - t
+            lifts = [next((s.checks.get("lifted_m", 0.0) for s in r.steps if s.skill == "PICK"), 0.0) for r in runs.values()]
+            lift_gap = max(lift_gap, abs(lifts[0] - lifts[1]))
+            if runs["from home"].success == runs["resumed"].success:
+                same += 1
+            else:
+                swapped.append(f"{key} {grasp} ({variant.name})")
     print(f"\n{robot_name}: variant runs with the same verdict from home and resumed: {same} of {same + len(swapped)}")
     for pair in swapped:
         print(f"  verdict differs: {pair}")
@@ -179,13 +182,9 @@ def compare_resume(robot_name: str) -> None:
 
 
 def solver_sensitivity(robot_name: str) -> None:
-    from grasp_map.catalog import default_catalog
-    from grasp_map.hand_map import hand_map_for
-    from lfo.affordance import AffordanceDB
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
-    from lfo.skill.simulate import LIFT, NOMINAL, STRESS, Motion, simulate_motions
-    from robots.model import load_robot
+    from lfo.skill.simulate import LIFT, NOMINAL, STRESS, simulate_motions
 
     soft = STRESS[1]
     solvers = {
@@ -194,23 +193,21 @@ def solver_sensitivity(robot_name: str) -> None:
         f"those and {soft.name}": replace(soft, impratio=1.0, cone="pyramidal"),
         "robot not gravity-compensated": replace(NOMINAL, name="no gravcomp", robot_gravity_compensated=False),
     }
-    robot = load_robot(robot_name)
-    hand_map, catalog, db = hand_map_for(robot), default_catalog(), AffordanceDB.shipped()
+    robot, hand_map, catalog, db = _setup(robot_name)
     feasible, passed, rose = 0, defaultdict(int), defaultdict(int)
-    for key in (k for k in db.keys() if k in catalog):
-        for grasp in db.entries[key].support:
-            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick")
-            if not plan.feasible:
-                continue
-            feasible += 1
-            motions = [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
-            for label, variant in solvers.items():
-                run = simulate_motions(
-                    robot, hand_map, catalog[key], default_scene(), motions, plan.hand_closed, plan.hand_efforts, variant=variant
-                )
-                pick = next((s for s in run.steps if s.skill == "PICK"), None)
-                passed[label] += run.success
-                rose[label] += pick is not None and pick.checks.get("lifted_m", 0.0) >= LIFT
+    for key, grasp in _pairs(db, catalog):
+        plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick")
+        if not plan.feasible:
+            continue
+        feasible += 1
+        motions = _motions(plan)
+        for label, variant in solvers.items():
+            run = simulate_motions(
+                robot, hand_map, catalog[key], default_scene(), motions, plan.hand_closed, plan.hand_efforts, variant=variant
+            )
+            pick = next((s for s in run.steps if s.skill == "PICK"), None)
+            passed[label] += run.success
+            rose[label] += pick is not None and pick.checks.get("lifted_m", 0.0) >= LIFT
     print(f"\n{robot_name}: the {feasible} feasible plans of the default scene, executed with the solver set otherwise")
     print(f"{'solver':60s} {'pass the check':>14s} {'end 8 cm up':>11s}")
     for label in solvers:

@@ -13,7 +13,7 @@ sets and recipes, they are not the shipped model's.
 
     .venv/bin/python benchmarks/transfer.py [--per-pair 20] [--size 64] [--epochs 10]
         [--backbones resnet18] [--train-sets ycb,ycb-varied,ycb+ycb-varied]
-        [--augment paper,strong] [--plot transfer.png]
+        [--augment paper,strong,randconv] [--plot transfer.png]
 """
 
 from __future__ import annotations

@@ -178,6 +178,32 @@ def test_augmentation_keeps_shape_and_range():
     assert float(strong[0].min()) >= 0 and float(strong[0].max()) <= 1 and (strong[0] - y).abs().mean() > 0.01
 
 
+def test_random_convolution_restyles_colours_and_keeps_edges():
+    """RandConv: a chosen image's colours change, its edges stay where they were (the
+    gradients are strongest on the square's outline), the same seed gives the same batch,
+    p 0 changes nothing."""
+    import torch
+
+    from lfo.recognition.train import random_convolution
+
+    x = torch.full((6, 3, 32, 32), 0.2)
+    x[:, 0, 8:24, 8:24] = 0.9  # a red square on grey
+    styled = random_convolution(x, torch.Generator().manual_seed(1), p=1.0)
+    assert styled.shape == x.shape and float(styled.min()) >= 0 and float(styled.max()) <= 1
+    assert torch.equal(styled, random_convolution(x, torch.Generator().manual_seed(1), p=1.0))
+    assert torch.equal(random_convolution(x, torch.Generator().manual_seed(1), p=0.0), x)
+    inside, outside = styled[:, :, 12:20, 12:20].mean((2, 3)), styled[:, :, :4, :4].mean((2, 3))
+    assert float((inside - x[:, :, 12, 12]).abs().max()) > 0.05  # the square's colour moved
+    assert float((inside - outside).abs().sum(1).min()) > 0.05  # and it still stands out from the grey
+
+    gradient = (styled[..., 1:, :] - styled[..., :-1, :]).abs().sum(1)  # (N, 31, 32): rows k to k + 1
+    outline = gradient[:, 4:28, 10:22][:, [3, 19]].mean((1, 2))  # rows 7-8 and 23-24, the square's top and bottom
+    flat = torch.cat([gradient[:, :2].flatten(1), gradient[:, 13:18, 12:20].flatten(1)], 1).mean(1)
+    assert bool((outline > 5 * flat).all()), (outline, flat)
+    mixed = augment(x, TrainConfig(augment="randconv"), torch.Generator().manual_seed(0))
+    assert mixed.shape == x.shape and float(mixed.min()) >= 0 and float(mixed.max()) <= 1
+
+
 def test_cli_train_and_recognize(tmp_path):
     root = tmp_path / "data"
     toy = _toy_set(6, 32, 2)

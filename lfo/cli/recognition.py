@@ -39,10 +39,11 @@ def register(commands) -> None:
     p.add_argument("--no-flip", action="store_true", help="no random horizontal reflection")
     p.add_argument(
         "--augment",
-        choices=("paper", "strong"),
+        choices=("paper", "strong", "randconv"),
         default="paper",
         help="paper: reflection, translation, HSV shifts; strong: also crops, TrivialAugment, JPEG, grayscale, "
-        "blur and noise (for photos unlike the renders)",
+        "blur and noise (for photos unlike the renders); randconv: also random convolutions that restyle half "
+        "the images (textures and colours change, shapes stay)",
     )
     p.add_argument("--per-type", type=integer(1), help="use at most N training images per grasp type")
     p.add_argument("--half", action="store_true", help="store the weights in float16 (half the file size)")

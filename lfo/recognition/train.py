@@ -38,7 +38,8 @@ class TrainConfig:
     hue: float = 0.05  # max shift, fraction of the hue circle
     saturation: float = 0.3  # max relative change
     value: float = 0.3  # max relative change
-    augment: str = "paper"  # "strong": also crops, TrivialAugment, JPEG, grayscale, blur and noise (see augment)
+    augment: str = "paper"  # "strong": also crops, TrivialAugment, JPEG, grayscale, blur and noise;
+    # "randconv": also random convolutions (see augment)
 
 
 @dataclass(frozen=True)
@@ -105,7 +106,9 @@ def _hsv_to_rgb(x):
 def augment(x, config: TrainConfig, generator):
     """Randomly reflect, translate and HSV-shift a float batch (N, 3, H, W) in [0, 1] (the
     paper's augmentation); with ``config.augment == "strong"`` then also, per image, what a
-    model must ignore to transfer from renders to photos (:func:`_strong`)."""
+    model must ignore to transfer from renders to photos (:func:`_strong`); with
+    ``"randconv"`` a random restyling of half the images that keeps their shapes
+    (:func:`random_convolution`)."""
     import torch
     import torch.nn.functional as F
 
@@ -129,7 +132,45 @@ def augment(x, config: TrainConfig, generator):
         x = _hsv_to_rgb(hsv)
     if config.augment == "strong":
         x = _strong(x, generator)
+    elif config.augment == "randconv":
+        x = random_convolution(x, generator)
     return x
+
+
+RANDCONV_KERNELS = (1, 3, 5, 7)  # px: the sizes a random convolution draws from (Xu et al. 2021)
+
+
+def random_convolution(x, generator, p: float = 0.5):
+    """RandConv (Xu et al. 2021, "Robust and generalizable visual representation learning via
+    random convolutions"): each image of a float batch (N, 3, H, W) in [0, 1], with
+    probability ``p``, filtered by a 3 -> 3 convolution with a fresh random kernel (size drawn
+    from :data:`RANDCONV_KERNELS`, weights normal with variance 1 / fan-in), each output
+    channel rescaled to the image's overall mean and spread (so colours are scrambled, not
+    kept), and blended with the image by a uniform random weight. Textures and colours
+    change; edges and silhouettes, what a grasp is read from, stay."""
+    import math
+
+    import torch
+    import torch.nn.functional as F
+
+    n, channels, height, width = x.shape
+    chosen = torch.nonzero(torch.rand(n, generator=generator) < p).flatten()
+    if not len(chosen):
+        return x
+    sizes = torch.tensor(RANDCONV_KERNELS)[torch.randint(0, len(RANDCONV_KERNELS), (len(chosen),), generator=generator)]
+    out = x.clone()
+    for k in sizes.unique().tolist():
+        index = chosen[sizes == k]
+        m, images = len(index), x[index]
+        weight = torch.randn(m * channels, channels, k, k, generator=generator) / math.sqrt(channels * k * k)
+        padded = F.pad(images.reshape(1, m * channels, height, width), (k // 2,) * 4, mode="reflect")  # no dark frame
+        styled = F.conv2d(padded, weight, groups=m)
+        styled = styled.reshape(m, channels, height, width)
+        styled = (styled - styled.mean((2, 3), keepdim=True)) / styled.std((2, 3), keepdim=True).clamp_min(1e-6)
+        styled = styled * images.std((1, 2, 3), keepdim=True) + images.mean((1, 2, 3), keepdim=True)
+        blend = torch.rand(m, 1, 1, 1, generator=generator)
+        out[index] = (blend * images + (1 - blend) * styled).clamp(0.0, 1.0)
+    return out
 
 
 def _strong(x, generator):

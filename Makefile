@@ -32,12 +32,13 @@ fuzz: $(STAMP)
 	FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) HYPOTHESIS_PROFILE=fuzz $(BIN)/python -m pytest tests/test_fuzz.py --hypothesis-show-statistics -q
 
 # The shipped default model (lfo/models/default.pt and its ONNX export default.onnx): render the
-# ycb set and the randomised ycb-varied set, train on both, calibrate, export.
+# ycb set and the randomised ycb-varied set, train on both with random convolutions (the
+# restyled images make validation noisier: six epochs of patience), calibrate, export.
 model: $(STAMP)
 	$(BIN)/lfo synth --set ycb --per-pair 60 --size 128 --seed 0 --out data/ycb_128px_60 --quiet
 	$(BIN)/lfo synth --set ycb-varied --per-pair 30 --size 128 --seed 0 --out data/ycb-varied_128px_30 --quiet
 	$(BIN)/lfo train data/ycb_128px_60/manifest.csv data/ycb-varied_128px_30/manifest.csv \
-		-o lfo/models/default.pt --size 128 --seed 0 --threads 2 --half
+		-o lfo/models/default.pt --size 128 --seed 0 --threads 2 --half --augment randconv --patience 6
 	$(MAKE) calibrate
 
 # Its calibration (three minutes): temperature and out-of-distribution threshold on held-out

@@ -13,6 +13,8 @@ human MyoHand used by the renderer and for robot hands::
     contact_links: [links]                    # robot hands: the links that may touch the object
     rest: {joint: rad}                        # posture of joints a grasp does not name
     variation: 0.03                           # default std (rad) of sampled postures
+    effort_scales: [1.0, 3.5, 0.1]            # robot hands: the grasps' efforts times each of these
+                                              # in turn, where the simulated grasp fails (default [1])
     grasps:
       power_sphere:
         contact: palm | pads                  # palm opposition, or object between finger pads
@@ -137,6 +139,9 @@ class HandMap(FileModel):
     contact_links: list[Name] = []  # robot hands: the links that may touch a grasped object (default: those the joints move)
     rest: Posture = {}
     variation: Annotated[Number, Field(ge=0, lt=0.5)] = 0.0
+    # The planner simulates a grasp at its efforts times each scale in turn and keeps the first
+    # that holds: a firmer squeeze for a heavy box, a gentler one for a thin, light handle.
+    effort_scales: Annotated[list[Positive], Field(min_length=1)] = [1.0]
     grasps: Annotated[dict[Name, GraspPosture], Field(min_length=1)]
     source: str = Field(default="", exclude=True)
 
@@ -149,6 +154,8 @@ class HandMap(FileModel):
         joints = set(self.joints)
         if len(joints) != len(self.joints):
             raise field_error("joints", "lists a joint twice")
+        if len(set(self.effort_scales)) != len(self.effort_scales):
+            raise field_error("effort_scales", "lists a scale twice")
         _known_joints(self.rest, joints, ("rest",))
         rest = {j: self.rest.get(j, 0.0) for j in self.joints}
         grasps = {}

@@ -270,7 +270,9 @@ def plan_skill(
                 _time(robot, steps)
                 plan.clearance = world.last_clearance
                 if physics:
-                    plan.simulation = _simulate(robot, hand_map, obj, scene, steps, hand_closed, efforts)
+                    plan.simulation, plan.hand_efforts = _simulate_squeezes(
+                        robot, hand_map, obj, scene, steps, hand_closed, efforts
+                    )
                     simulated += 1
                     if not plan.simulation.success:
                         failure = Stop(f"in physics, {plan.simulation.reason}", steps[0].waypoints[-1].q)
@@ -381,6 +383,26 @@ def _simulate(robot, hand_map, obj, scene, steps: list[PlannedStep], hand_closed
         destination = None if destination is None else np.asarray(destination, dtype=float)
         motions.append(Motion(step.skill, step.times, np.asarray(step.path), destination))
     return verify_motions(robot, hand_map, obj, scene, motions, hand_closed, efforts)
+
+
+def _simulate_squeezes(robot, hand_map, obj, scene, steps, hand_closed, efforts):
+    """The planned steps executed in physics at the grasp's ``efforts`` times each of the map's
+    ``effort_scales`` in turn (each within the URDF's effort limit), until one holds: (the
+    simulation, the efforts it used). When none holds: the first run and ``efforts``. A hand
+    that closed without touching the object stops the search: no squeeze changes that."""
+    first = None
+    model = robot.model
+    for scale in hand_map.effort_scales if efforts else (1.0,):
+        scaled = {
+            j: min(e * scale, float(model.effortLimit[model.idx_vs[model.getJointId(j)]])) for j, e in efforts.items()
+        }
+        simulation = _simulate(robot, hand_map, obj, scene, steps, hand_closed, scaled)
+        if simulation.success:
+            return simulation, scaled
+        first = first or simulation
+        if simulation.grasp_quality["contacts"] == 0:
+            break
+    return first, efforts
 
 
 def _grasp_step(candidate: GraspCandidate) -> PlannedStep:

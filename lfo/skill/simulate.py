@@ -9,7 +9,7 @@ volume), friction :data:`FRICTION`. The arm follows the record's timed trajector
 is open until the grasp, then commanded to the recorded closed posture (past contact, so it
 presses with its efforts) until the release. After the lift the arm holds still for
 :data:`HOLD` seconds. Checks, per step: contact made and grasped (GRASP), lifted by at least
-:data:`LIFT` and still held after the hold (PICK), carried to the destination within
+:data:`LIFT`, still held after the hold and turned in the hand by at most :data:`SWUNG` (PICK), carried to the destination within
 :data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
 contacts nobody planned (links other than the hand's contact links on the object, the robot
 on the table).
@@ -44,6 +44,9 @@ LIFT = 0.08  # m: how far the object must rise with the hand
 CARRY = 0.02  # m: how close to the destination a carried or placed object must end
 DROP = 0.01  # m: how far the object may move in the hand while held
 TURNED = math.radians(10.0)  # rad: a failed lift names a turn of the object in the hand past this
+# rad: an object that turns further in the hand during the lift and hold swings in the grip,
+# however high it rose: the steps after it would start from a pose nobody planned
+SWUNG = math.radians(30.0)
 PENETRATION = 0.005  # m: deeper contacts are a failure
 ARM_KP, HAND_KP, FINGER_KP = 4000.0, 20.0, 2000.0  # position servo stiffness: arm, hand (N m/rad), prismatic finger (N/m)
 # Friction stiffer than the contact normals, as MuJoCo advises for grasping: with its default
@@ -183,6 +186,7 @@ class PhysicsScene:
         self.supports = frozenset({TABLE, *(o.name for o in scene.objects)})  # what the object may rest on
         self.owner = _owners(self.model, prefix, mujoco, self.supports)
         self.contact_links = contact_links
+        self.round = obj.shape == "sphere"  # its turns in the hand move nothing that matters
         self.owner_names = sorted(set(self.owner))
         self.owner_index = np.array([self.owner_names.index(o) for o in self.owner], dtype=int)
         self.contact_kinds = _contact_kinds(self.owner_names, self.supports, contact_links)
@@ -653,6 +657,8 @@ class _Run:
                     problem += f" (it turned {math.degrees(turned):.0f} deg in the hand)"
                 elif not self.pushes_up and self.quality["contacts"]:
                     problem += " (the hand's contacts press on it from above: their friction cannot carry its weight)"
+            elif turned > SWUNG and not p.round:  # a ball turning between the pads is still where it was
+                problem = f"the object swung {math.degrees(turned):.0f} deg in the hand (more than {math.degrees(SWUNG):.0f})"
         if problem is None and drift > DROP:
             problem = f"the object slipped {drift * 1e3:.0f} mm in the hand"
         if problem is None and kind in (Skill.BRING, Skill.PLACE):

@@ -59,23 +59,15 @@ def _pairs(db, catalog) -> list[tuple[str, str]]:
     return [(key, grasp) for key in db.keys() if key in catalog for grasp in db.entries[key].support]
 
 
-def _motions(plan) -> list:
-    """A plan's steps as the physics executes them."""
-    from lfo.skill.simulate import Motion
-
-    return [Motion(step.skill, step.times, np.asarray(step.path)) for step in plan.steps]
-
-
 def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict | None = None) -> tuple[bool, bool]:
     """(lifted in the nominal model, lifted under every stress variant too) for a kinematic
     ``plan``; the seconds of one nominal run and of the whole check go to ``seconds``, the name
     of the variant it first fails under to ``failed_under`` (a count)."""
-    from lfo.skill.plan import _simulate
+    from lfo.skill.plan import _simulate, motions
     from lfo.skill.simulate import simulate_motions
 
-    motions = _motions(plan)
     t = time.perf_counter()
-    nominal = simulate_motions(robot, hand_map, obj, scene, motions, plan.hand_closed, plan.hand_efforts)
+    nominal = simulate_motions(robot, hand_map, obj, scene, motions(plan.steps), plan.hand_closed, plan.hand_efforts)
     seconds["simulate"].append(time.perf_counter() - t)
     t = time.perf_counter()
     verified = _simulate(robot, hand_map, obj, scene, plan.steps, plan.hand_closed, plan.hand_efforts)
@@ -149,7 +141,7 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
 
 
 def compare_resume(robot_name: str) -> None:
-    from lfo.skill.plan import plan_skill
+    from lfo.skill.plan import motions, plan_skill
     from lfo.skill.scene import default_scene
     from lfo.skill.simulate import NOMINAL, STRESS, _execute
 
@@ -159,7 +151,7 @@ def compare_resume(robot_name: str) -> None:
         plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
         if not plan.feasible:
             continue
-        args = (robot, hand_map, catalog[key], default_scene(), _motions(plan), plan.hand_closed, plan.hand_efforts)
+        args = (robot, hand_map, catalog[key], default_scene(), motions(plan.steps), plan.hand_closed, plan.hand_efforts)
         nominal, resume = _execute(*args, NOMINAL, None)
         if not nominal.success:
             continue
@@ -169,7 +161,7 @@ def compare_resume(robot_name: str) -> None:
                 t = time.perf_counter()
                 runs[how] = _execute(*args, variant, None, start)[0]
                 seconds[how] += time.perf_counter() - t
-            lifts = [next((s.checks.get("lifted_m", 0.0) for s in r.steps if s.skill == "PICK"), 0.0) for r in runs.values()]
+            lifts = [r.lifted_m or 0.0 for r in runs.values()]
             lift_gap = max(lift_gap, abs(lifts[0] - lifts[1]))
             if runs["from home"].success == runs["resumed"].success:
                 same += 1
@@ -182,7 +174,7 @@ def compare_resume(robot_name: str) -> None:
 
 
 def solver_sensitivity(robot_name: str) -> None:
-    from lfo.skill.plan import plan_skill
+    from lfo.skill.plan import motions, plan_skill
     from lfo.skill.scene import default_scene
     from lfo.skill.simulate import LIFT, NOMINAL, STRESS, simulate_motions
 
@@ -200,14 +192,13 @@ def solver_sensitivity(robot_name: str) -> None:
         if not plan.feasible:
             continue
         feasible += 1
-        motions = _motions(plan)
+        planned = motions(plan.steps)
         for label, variant in solvers.items():
             run = simulate_motions(
-                robot, hand_map, catalog[key], default_scene(), motions, plan.hand_closed, plan.hand_efforts, variant=variant
+                robot, hand_map, catalog[key], default_scene(), planned, plan.hand_closed, plan.hand_efforts, variant=variant
             )
-            pick = next((s for s in run.steps if s.skill == "PICK"), None)
             passed[label] += run.success
-            rose[label] += pick is not None and pick.checks.get("lifted_m", 0.0) >= LIFT
+            rose[label] += (run.lifted_m or 0.0) >= LIFT
     print(f"\n{robot_name}: the {feasible} feasible plans of the default scene, executed with the solver set otherwise")
     print(f"{'solver':60s} {'pass the check':>14s} {'end 8 cm up':>11s}")
     for label in solvers:

@@ -558,9 +558,8 @@ def _physics_columns(plan) -> dict:
     sim = plan.simulation if plan.feasible else None
     if sim is None:
         return {"lifted_m": None, "contact_points": None, "epsilon": None}
-    pick = next((s for s in sim.steps if s.skill == "PICK"), None)
     return {
-        "lifted_m": None if pick is None else pick.checks.get("lifted_m"),
+        "lifted_m": sim.lifted_m,
         "contact_points": sim.grasp_quality["contacts"],
         "epsilon": sim.grasp_quality["epsilon"],
     }

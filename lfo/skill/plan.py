@@ -373,16 +373,23 @@ def _time(robot, steps: list[PlannedStep]) -> None:
         step.times, step.velocities = time_path(robot, step.path)
 
 
-def _simulate(robot, hand_map, obj, scene, steps: list[PlannedStep], hand_closed, efforts):
-    """Execute the planned steps in MuJoCo physics (:mod:`lfo.skill.simulate`)."""
-    from lfo.skill.simulate import Motion, verify_motions
+def motions(steps: list[PlannedStep]) -> list:
+    """Timed planned steps as the physics executes them (:class:`lfo.skill.simulate.Motion`)."""
+    from lfo.skill.simulate import Motion
 
-    motions = []
+    out = []
     for step in steps:
         destination = step.params.get("destination_m")
         destination = None if destination is None else np.asarray(destination, dtype=float)
-        motions.append(Motion(step.skill, step.times, np.asarray(step.path), destination))
-    return verify_motions(robot, hand_map, obj, scene, motions, hand_closed, efforts)
+        out.append(Motion(step.skill, step.times, np.asarray(step.path), destination))
+    return out
+
+
+def _simulate(robot, hand_map, obj, scene, steps: list[PlannedStep], hand_closed, efforts):
+    """Execute the planned steps in MuJoCo physics (:mod:`lfo.skill.simulate`)."""
+    from lfo.skill.simulate import verify_motions
+
+    return verify_motions(robot, hand_map, obj, scene, motions(steps), hand_closed, efforts)
 
 
 def _simulate_squeezes(robot, hand_map, obj, scene, steps, hand_closed, efforts):

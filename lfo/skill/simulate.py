@@ -9,7 +9,7 @@ volume), friction :data:`FRICTION`. The arm follows the record's timed trajector
 is open until the grasp, then commanded to the recorded closed posture (past contact, so it
 presses with its efforts) until the release. After the lift the arm holds still for
 :data:`HOLD` seconds. Checks, per step: contact made and grasped (GRASP), lifted by at least
-:data:`LIFT`, still held after the hold and turned in the hand by at most :data:`SWUNG` (PICK), carried to the destination within
+:data:`LIFT`, still held after the hold and not swung in the hand (turned past :data:`SWUNG`, its centre of mass moved) (PICK), carried to the destination within
 :data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
 contacts nobody planned (links other than the hand's contact links on the object, the robot
 on the table).
@@ -44,8 +44,9 @@ LIFT = 0.08  # m: how far the object must rise with the hand
 CARRY = 0.02  # m: how close to the destination a carried or placed object must end
 DROP = 0.01  # m: how far the object may move in the hand while held
 TURNED = math.radians(10.0)  # rad: a failed lift names a turn of the object in the hand past this
-# rad: an object that turns further in the hand during the lift and hold swings in the grip,
-# however high it rose: the steps after it would start from a pose nobody planned
+# rad: an object that turns further in the hand during the lift and hold, its centre of mass
+# moving more than DROP, swings in the grip however high it rose: the steps after it would
+# start from a pose nobody planned
 SWUNG = math.radians(30.0)
 PENETRATION = 0.005  # m: deeper contacts are a failure
 ARM_KP, HAND_KP, FINGER_KP = 4000.0, 20.0, 2000.0  # position servo stiffness: arm, hand (N m/rad), prismatic finger (N/m)
@@ -123,6 +124,11 @@ class Simulation:
     grasp_quality: dict = field(default_factory=lambda: {"contacts": 0, "links": [], "epsilon": 0.0})
     variants: list[dict] = field(default_factory=list)  # {name, success, reason} of each :data:`STRESS` run
 
+    @property
+    def lifted_m(self) -> float | None:
+        """How far the first PICK step lifted the object (m); None without one."""
+        return next((s.checks.get("lifted_m") for s in self.steps if s.skill == Skill.PICK.value), None)
+
     def to_dict(self) -> dict:
         return {
             "success": self.success,
@@ -186,7 +192,6 @@ class PhysicsScene:
         self.supports = frozenset({TABLE, *(o.name for o in scene.objects)})  # what the object may rest on
         self.owner = _owners(self.model, prefix, mujoco, self.supports)
         self.contact_links = contact_links
-        self.round = obj.shape == "sphere"  # its turns in the hand move nothing that matters
         self.owner_names = sorted(set(self.owner))
         self.owner_index = np.array([self.owner_names.index(o) for o in self.owner], dtype=int)
         self.contact_kinds = _contact_kinds(self.owner_names, self.supports, contact_links)
@@ -631,6 +636,7 @@ class _Run:
             if not checks["contact_links"]:
                 problem = "the hand closed without touching the object"
             self.grasped = p.tool_pose().actInv(p.object_pose())
+            self.grasped_centre = p.tool_pose().actInv(p.object_centre())
             return True, StepOutcome(kind.value, problem is None, checks, problem)
         if kind is Skill.RELEASE:
             self._watch(0.3)
@@ -651,14 +657,17 @@ class _Run:
             checks["lifted_m"] = round(rise, 4)
             turned = float(np.linalg.norm(pin.log3(self.grasped.rotation.T @ held.rotation)))
             checks["turned_in_hand_rad"] = round(turned, 4)  # since the hand closed: a grip that cannot hold its weight's torque
+            # turned about a pivot away from its centre of mass: a ball or an egg rolling between
+            # the pads about its centre is still where it was
+            swing = float(np.linalg.norm(tool.actInv(p.object_centre()) - self.grasped_centre))
             if rise < LIFT:
                 problem = f"the object rose {int(rise * 1e3)} mm, not {LIFT * 1e3:.0f}"  # 79.6 is not 80
                 if turned > TURNED:
                     problem += f" (it turned {math.degrees(turned):.0f} deg in the hand)"
                 elif not self.pushes_up and self.quality["contacts"]:
                     problem += " (the hand's contacts press on it from above: their friction cannot carry its weight)"
-            elif turned > SWUNG and not p.round:  # a ball turning between the pads is still where it was
-                problem = f"the object swung {math.degrees(turned):.0f} deg in the hand (more than {math.degrees(SWUNG):.0f})"
+            elif turned > SWUNG and swing > DROP:
+                problem = f"the object swung {math.degrees(turned):.0f} deg in the hand, its centre of mass {swing * 1e3:.0f} mm"
         if problem is None and drift > DROP:
             problem = f"the object slipped {drift * 1e3:.0f} mm in the hand"
         if problem is None and kind in (Skill.BRING, Skill.PLACE):

@@ -313,6 +313,8 @@ def test_cli_check_map(tmp_path):
     assert pairs[("apple", "power_sphere")]["feasible"] and pairs[("apple", "power_sphere")]["aperture_margin_m"] > 0
     assert not pairs[("mug", "large_diameter")]["feasible"]  # 80 mm across, whichever way the jaws turn
     assert "aperture" in pairs[("mug", "large_diameter")]["reason"]
+    assert pairs[("apple", "power_sphere")]["hand_efforts"] == {"panda_finger_joint1": 20.0, "panda_finger_joint2": 20.0}
+    assert pairs[("mug", "large_diameter")]["hand_efforts"] is None
     assert (tmp_path / "check.json").exists() and Image.open(tmp_path / "check.png").size[0] > 0
 
 

@@ -512,6 +512,8 @@ def run_check_map(args) -> int:
                     "aperture_margin_m": (hand_map.frame.max_aperture - span) if span is not None else None,
                     "clearance_m": round(min(plan.clearance, 0.02), 6) if plan.feasible else None,
                     **_physics_columns(plan),
+                    # the squeeze the physics verified (the map's efforts, or one of its effort_scales)
+                    "hand_efforts": dict(plan.hand_efforts) if plan.feasible and plan.simulation else None,
                     "approximated": hand_map[grasp].approximated,
                 }
             )
@@ -542,15 +544,25 @@ def run_check_map(args) -> int:
                     f"{r['clearance_m'] * 1e3:.1f}" if r["clearance_m"] is not None else "-",
                     f"{r['lifted_m']:.3f}" if r["lifted_m"] is not None else "-",
                     f"{r['epsilon']:.3f}" if r["epsilon"] is not None else "-",
+                    _squeeze(robot, r["hand_efforts"]),
                     r["reason"] or "",
                 )
                 for r in rows
             ),
-            ("object", "grasp type", "feasible", "grip", "aperture margin m", "clearance mm", "lifted m", "epsilon", "reason"),
+            ("object", "grasp type", "feasible", "grip", "aperture margin m", "clearance mm", "lifted m", "epsilon", "squeeze",
+             "reason"),
         )
     )
     print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible")
     return 0
+
+
+def _squeeze(robot, efforts: dict | None) -> str:
+    """The largest hand effort, N (prismatic joint) or N m; "-" when none was simulated."""
+    if not efforts:
+        return "-"
+    joint = max(efforts, key=efforts.get)
+    return f"{efforts[joint]:g} {'N' if robot.is_prismatic(joint) else 'N m'}"
 
 
 def _physics_columns(plan) -> dict:

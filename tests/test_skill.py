@@ -224,7 +224,7 @@ def test_cli_teach_export_render(tmp_path, image):
     )
     assert r.returncode == 0, r.stderr
     assert "grasp type:" in r.stdout and "robot panda: feasible" in r.stdout and record.exists()
-    checked = re.search(r"checked: collision-free \(clearance [\d.]+ mm\); executed in physics, lifted 0\.\d+ m, \d+ contact points", r.stdout)
+    checked = re.search(r"checked: collision-free \(clearance [\d.]+ mm\); executed in physics, lifted 0\.\d+ m, squeezing (20|70|2) N a jaw, \d+ contact points", r.stdout)
     assert checked and "held under the stress variants too (point contacts; soft point contacts" in r.stdout, r.stdout
     for fmt in ("ites", "tasqsym", "moveit"):
         out = tmp_path / f"rec.{fmt}"

@@ -403,14 +403,19 @@ def build_record(
     return validate(data, "the new skill record")
 
 
-def _verified_line(verification) -> str:
-    """How the feasible plan was checked, in one line: collisions, and the physics and its variants."""
+def _verified_line(verification, grasp) -> str:
+    """How the feasible plan was checked, in one line: collisions, and the physics (with the
+    squeeze it verified) and its variants."""
     clearance = "" if verification.clearance_m is None else f" (clearance {verification.clearance_m * 1e3:.1f} mm)"
     physics = verification.physics
     if physics is None:
         return f"checked: collision-free{clearance}; physics not simulated (--no-physics)"
     pick = next((s for s in physics.steps if s.skill is Skill.PICK), None)
     lifted = "" if pick is None or "lifted_m" not in pick.checks else f", lifted {pick.checks['lifted_m']:.3f} m"
+    if grasp.max_contact_force_n:
+        lifted += f", squeezing {grasp.max_contact_force_n:g} N a jaw"
+    elif grasp.grasp_hand.efforts:
+        lifted += f", flexing at up to {max(grasp.grasp_hand.efforts):g} N m a joint"
     quality = physics.grasp_quality
     variants = f"; held under the stress variants too ({'; '.join(v.name for v in physics.variants)})" if physics.variants else ""
     return (
@@ -440,7 +445,7 @@ def summary_lines(t: Teaching) -> list[str]:
             f"{[round(v, 2) for v in grasp.approach_direction]}, standoff {grasp.standoff_m} m; "
             f"skills {' -> '.join(s.skill.value for s in rec.skills)}"
         )
-        lines.append("  " + _verified_line(rec.verification))
+        lines.append("  " + _verified_line(rec.verification, grasp))
     else:
         from lfo.skill.plan import furthest_reason
 

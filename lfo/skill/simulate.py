@@ -9,8 +9,8 @@ volume), friction :data:`FRICTION`. The arm follows the record's timed trajector
 is open until the grasp, then commanded to the recorded closed posture (past contact, so it
 presses with its efforts) until the release. After the lift the arm holds still for
 :data:`HOLD` seconds. Checks, per step: contact made and grasped (GRASP), lifted by at least
-:data:`LIFT`, still held after the hold and not swung in the hand (turned past :data:`SWUNG`, its centre of mass moved) (PICK), carried to the destination within
-:data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
+:data:`LIFT`, still held after the hold and not swung in the hand (turned past :data:`SWUNG`,
+its centre of mass moved) (PICK), carried to the destination within :data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
 contacts nobody planned (links other than the hand's contact links on the object, the robot
 on the table).
 

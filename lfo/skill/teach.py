@@ -412,14 +412,15 @@ def _verified_line(verification, grasp) -> str:
         return f"checked: collision-free{clearance}; physics not simulated (--no-physics)"
     pick = next((s for s in physics.steps if s.skill is Skill.PICK), None)
     lifted = "" if pick is None or "lifted_m" not in pick.checks else f", lifted {pick.checks['lifted_m']:.3f} m"
+    squeeze = ""
     if grasp.max_contact_force_n:
-        lifted += f", squeezing {grasp.max_contact_force_n:g} N a jaw"
+        squeeze = f", squeezing {grasp.max_contact_force_n:g} N a jaw"
     elif grasp.grasp_hand.efforts:
-        lifted += f", flexing at up to {max(grasp.grasp_hand.efforts):g} N m a joint"
+        squeeze = f", flexing at up to {max(grasp.grasp_hand.efforts):g} N m a joint"
     quality = physics.grasp_quality
     variants = f"; held under the stress variants too ({'; '.join(v.name for v in physics.variants)})" if physics.variants else ""
     return (
-        f"checked: collision-free{clearance}; executed in physics{lifted}, {quality.contacts} contact points, "
+        f"checked: collision-free{clearance}; executed in physics{lifted}{squeeze}, {quality.contacts} contact points, "
         f"epsilon {quality.epsilon:.3f}{variants}"
     )
 

@@ -318,6 +318,19 @@ def test_cli_check_map(tmp_path):
     assert (tmp_path / "check.json").exists() and Image.open(tmp_path / "check.png").size[0] > 0
 
 
+def test_check_map_says_what_keeps_each_refused_pair_from_being_planned():
+    """The default scene's Panda, kinematics alone: the mug is as wide as the jaws open, the
+    pitcher's handle faces away out of reach, the open hand at a plate's side grasp is in the
+    table; the summary counts them."""
+    r = run_lfo("check-map", "--robot", "panda", "--objects", "mug,pitcher,plate", "--no-physics", "--json")
+    assert r.returncode == 0, r.stderr
+    kinds = {(p["object"], p["grasp_type"]): p["refused_for"] for p in json.loads(r.stdout)["pairs"]}
+    assert kinds[("mug", "large_diameter")] == "too wide for the hand" and kinds[("mug", "prismatic_2_finger")] is None
+    assert kinds[("pitcher", "small_diameter")] == "out of reach" and kinds[("plate", "extension_type")] == "in the way"
+    r = run_lfo("check-map", "--robot", "panda", "--objects", "mug,pitcher,plate", "--no-physics")
+    assert "refused: 2 in the way, 2 out of reach, 1 too wide for the hand" in r.stdout, r.stdout
+
+
 def test_cli_demo(tmp_path):
     r = run_lfo("demo", "--out", str(tmp_path / "demo"))
     assert r.returncode == 0, r.stderr

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+from collections import Counter
 
 from lfo.cli.output import emit_json, table
 from lfo.cli.values import add_engine, add_hand_box, integer
@@ -480,7 +481,7 @@ def run_check_map(args) -> int:
     from grasp_map.catalog import default_catalog
     from grasp_map.hand_map import hand_map_for
     from lfo.affordance import resolve_db
-    from lfo.skill.plan import furthest_reason, plan_skill
+    from lfo.skill.plan import furthest_reason, plan_skill, refusal_kind
     from lfo.skill.scene import default_scene
     from lfo_base.errors import NotFoundError
     from robots.model import load_robot
@@ -500,13 +501,15 @@ def run_check_map(args) -> int:
             plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=not args.no_physics)
             grasp_wp = plan.steps[0].waypoints[-1] if plan.feasible else None
             span = plan.candidate.span if plan.candidate else None
+            reason = None if plan.feasible else furthest_reason(plan.rejected)
             rows.append(
                 {
                     "object": key,
                     "grasp_type": grasp,
                     "feasible": plan.feasible,
                     "grip": plan.candidate.label if plan.candidate else None,
-                    "reason": None if plan.feasible else furthest_reason(plan.rejected),
+                    "reason": reason,
+                    "refused_for": None if reason is None else refusal_kind(reason),
                     "position_error_m": grasp_wp.ik.position_error if grasp_wp else None,
                     "rotation_error_rad": grasp_wp.ik.rotation_error if grasp_wp else None,
                     "aperture_margin_m": (hand_map.frame.max_aperture - span) if span is not None else None,
@@ -553,7 +556,9 @@ def run_check_map(args) -> int:
              "reason"),
         )
     )
-    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible")
+    kinds = Counter(r["refused_for"] for r in rows if r["refused_for"])
+    refused = "; refused: " + ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items(), key=lambda kv: (-kv[1], kv[0]))) if kinds else ""
+    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{refused}")
     return 0
 
 

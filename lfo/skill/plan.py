@@ -288,6 +288,27 @@ def plan_skill(
     return plan
 
 
+def refusal_kind(reason: str) -> str:
+    """What a rejection's ``reason`` says keeps the pair from being planned: "too wide for the
+    hand" (the grip's span and the hand's opening), "out of reach" (IK), "in the way" (the hand
+    or the arm would overlap the table, the object or itself, on the way or at the grasp), "no
+    smooth path" (IK lost a straight motion, or a joint would jump), "not held in physics",
+    "no grip" (the object has none for the grasp type), else "other"."""
+    if reason.startswith("in physics"):
+        return "not held in physics"
+    if reason.startswith("object span"):
+        return "too wide for the hand"
+    if reason.startswith("IK for"):
+        return "out of reach"
+    if reason == "no grasp candidate":
+        return "no grip"
+    if any(word in reason for word in ("overlap", "into the table", "below the table", "below the object's support")):
+        return "in the way"
+    if "IK lost the path" in reason or "a joint jumps" in reason:
+        return "no smooth path"
+    return "other"
+
+
 def furthest_reason(rejected: list[dict]) -> str:
     """Why the candidate that got furthest (into physics, past closing the hand, along the motions
     to the latest waypoint) was rejected; the best-ranked one among equals; "no grasp candidate"."""

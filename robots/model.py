@@ -322,6 +322,11 @@ class Robot:
         kind = self.model.joints[self.model.getJointId(joint)].shortname()
         return re.fullmatch(r"JointModel(P[XYZ]|PrismaticUnaligned)", kind) is not None
 
+    def effort_limit(self, joint: str) -> float:
+        """The URDF's effort limit of ``joint``: N for a sliding joint, N m for a turning one."""
+        model = self.model
+        return float(model.effortLimit[model.idx_vs[model.getJointId(joint)]])
+
     def with_hand(self, q: np.ndarray, hand: dict[str, float] | None) -> np.ndarray:
         """``q`` with the named hand joints set (rad or m)."""
         q = np.array(q, dtype=float)

@@ -75,6 +75,13 @@ def test_home_postures_are_inside_the_limits():
     np.testing.assert_allclose(panda.home[panda.arm_q], [0, -0.785, 0, -2.356, 0, 1.571, 0.785], atol=1e-3)
 
 
+def test_effort_limits_are_the_urdfs_in_newtons_or_newton_metres():
+    panda, ur5 = load_robot("panda"), load_robot("ur5_allegro")
+    assert panda.effort_limit("panda_finger_joint1") == 100.0 and panda.is_prismatic("panda_finger_joint1")
+    assert (panda.effort_limit("panda_joint1"), panda.effort_limit("panda_joint7")) == (87.0, 12.0)
+    assert ur5.effort_limit(ur5.spec.arm_joints[0]) == 150.0 and ur5.effort_limit("joint_1.0") == 15.0
+
+
 def _panda_file(tmp_path, name="robot.yaml", **changes):
     """A copy of the shipped Panda's robot file with ``changes`` (None removes a key)."""
     import yaml

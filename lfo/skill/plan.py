@@ -419,11 +419,8 @@ def _simulate_squeezes(robot, hand_map, obj, scene, steps, hand_closed, efforts)
     simulation, the efforts it used). When none holds: the first run and ``efforts``. A hand
     that closed without touching the object stops the search: no squeeze changes that."""
     first = None
-    model = robot.model
     for scale in hand_map.effort_scales if efforts else (1.0,):
-        scaled = {
-            j: min(e * scale, float(model.effortLimit[model.idx_vs[model.getJointId(j)]])) for j, e in efforts.items()
-        }
+        scaled = {j: min(e * scale, robot.effort_limit(j)) for j, e in efforts.items()}
         simulation = _simulate(robot, hand_map, obj, scene, steps, hand_closed, scaled)
         if simulation.success:
             return simulation, scaled

@@ -10,9 +10,9 @@ is open until the grasp, then commanded to the recorded closed posture (past con
 presses with its efforts) until the release. After the lift the arm holds still for
 :data:`HOLD` seconds. Checks, per step: contact made and grasped (GRASP), lifted by at least
 :data:`LIFT`, still held after the hold and not swung in the hand (turned past :data:`SWUNG`,
-its centre of mass moved) (PICK), carried to the destination within :data:`CARRY` (BRING, PLACE), let go (RELEASE); throughout, the deepest penetration and
-contacts nobody planned (links other than the hand's contact links on the object, the robot
-on the table).
+its centre of mass moved) (PICK), carried to the destination within :data:`CARRY` (BRING,
+PLACE), let go (RELEASE); throughout, the deepest penetration and contacts nobody planned
+(links other than the hand's contact links on the object, the robot on the table).
 
 The physics is a model, and another checker's differs: :func:`verify_motions` runs the
 nominal model, then each of :data:`STRESS` (point contacts, without the soft finger's torsional
@@ -202,7 +202,7 @@ class PhysicsScene:
         for j in range(1, model.njoints):
             name = model.names[j]
             hand = name in robot.spec.hand_joints
-            limit = efforts.get(name) if hand and name in efforts else float(model.effortLimit[model.idx_vs[j]])
+            limit = efforts.get(name) if hand and name in efforts else robot.effort_limit(name)
             kp = HAND_KP if hand else ARM_KP
             if hand and model.joints[j].shortname().startswith("JointModelP"):
                 kp = FINGER_KP

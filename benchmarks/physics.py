@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/physics.py [--robots panda,ur5_allegro] [--placements 200] [--seed 0]
     .venv/bin/python benchmarks/physics.py --compare-resume [--robots ...]
     .venv/bin/python benchmarks/physics.py --solvers [--robots ...]
+    .venv/bin/python benchmarks/physics.py --carries [--robots ...]
 
 Part 1, the default scene (the object 0.5 m in front, upright), every (object, grasp type)
 pair of the affordance support, planned for a pick: how many are reached and collision-free
@@ -27,6 +28,10 @@ again, from home, with MuJoCo's solver set otherwise than the check sets it (its
 friction: impratio 1, pyramidal cones; the robot without gravity compensation), and counts
 the executions that pass the whole check and those whose object merely ends 8 cm up (rise
 after the hold, as an outside check may judge).
+
+``--carries`` instead plans every pair that lifts in the default scene for a bring and for a
+place to the scene's default spot, and counts those that succeed in physics, those of them
+whose carry was aimed for where the grasp pushed the object, and the median miss.
 
 Seconds per pair are medians: planning without physics, one nominal simulation, and the whole
 physics check of a plan (nominal, then the stress variants when it succeeds).
@@ -205,6 +210,33 @@ def solver_sensitivity(robot_name: str) -> None:
         print(f"{label:60s} {passed[label]:14d} {rose[label]:11d}")
 
 
+def carries(robot_name: str) -> None:
+    """Every pair the planner lifts in the default scene, planned for a bring and a place to the
+    scene's default spot: how many succeed in physics, and how many of those needed the carry
+    aimed for where the grasp pushed the object."""
+    from lfo.skill.plan import plan_skill
+    from lfo.skill.scene import default_scene
+
+    robot, hand_map, catalog, db = _setup(robot_name)
+    lifted, done, aimed, errors = 0, defaultdict(int), defaultdict(int), defaultdict(list)
+    for key, grasp in _pairs(db, catalog):
+        if not plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick").feasible:
+            continue
+        lifted += 1
+        for task in ("bring", "place"):
+            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, task)
+            if not plan.feasible:
+                continue
+            done[task] += 1
+            aimed[task] += any(f.startswith("carry aimed") for f in plan.flags)
+            errors[task] += [s.checks["destination_error_m"] for s in plan.simulation.steps if "destination_error_m" in s.checks]
+    print(f"\n{robot_name}: the {lifted} pairs lifted in the default scene, carried to the default spot")
+    print(f"{'task':6s} {'succeed':>7s} {'of them aimed where the grasp pushed the object':>48s} {'median miss mm':>14s}")
+    for task in ("bring", "place"):
+        miss = statistics.median(errors[task]) * 1e3 if errors[task] else float("nan")
+        print(f"{task:6s} {done[task]:7d} {aimed[task]:48d} {miss:14.1f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robots", default="panda,ur5_allegro")
@@ -212,7 +244,12 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--compare-resume", action="store_true", help="compare variants resumed and run from home")
     parser.add_argument("--solvers", action="store_true", help="execute the feasible plans with other solver settings")
+    parser.add_argument("--carries", action="store_true", help="plan a bring and a place of every pair that lifts")
     args = parser.parse_args()
+    if args.carries:
+        for name in args.robots.split(","):
+            carries(name)
+        return
     if args.solvers:
         for name in args.robots.split(","):
             solver_sensitivity(name)

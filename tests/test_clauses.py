@@ -85,12 +85,15 @@ def test_a_clause_that_cannot_be_part_of_the_plan_is_flagged_not_dropped(teacher
 
 
 def test_a_failed_main_clause_says_why_and_partial_keeps_the_feasible_prefix(teacher, scene):
-    # The Allegro's pear rolls about 2 cm in the hand while lifted, so a carry to the bowl misses
-    # it in physics; a plain pick holds.
-    whole = teach(teacher, "Pour the pear into the bowl", scene, "ur5_allegro", "sphere_4_finger", physics=True)
+    # The cracker box slips a few centimetres in the Allegro's fingertips as it is carried, so a
+    # place on the plate misses it in physics, aimed for where the grasp pushed it or not; a
+    # plain pick holds.
+    text = "Put the cracker box on the plate"
+    whole = teach(teacher, text, scene, "ur5_allegro", "sphere_4_finger", physics=True)
     assert not whole.feasible and whole.skills == []
-    assert not whole.clauses[0].planned and whole.clauses[0].reason.startswith("the plan failed: in physics")
-    prefix = teach(teacher, "Pour the pear into the bowl", scene, "ur5_allegro", "sphere_4_finger", physics=True, partial=True)
+    assert not whole.clauses[0].planned and whole.clauses[0].reason.startswith("the plan failed: in physics, PLACE")
+    assert "aimed again for the object" in whole.clauses[0].reason
+    prefix = teach(teacher, text, scene, "ur5_allegro", "sphere_4_finger", physics=True, partial=True)
     assert prefix.feasible and [s.skill for s in prefix.skills] == [Skill.GRASP, Skill.PICK, Skill.RELEASE]
     assert not prefix.clauses[0].planned
     assert any(f.startswith("partial: only the feasible prefix was planned (0 of 1 clauses") for f in prefix.flags)

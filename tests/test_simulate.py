@@ -267,6 +267,30 @@ def test_a_place_ends_at_the_destination(teacher):
     assert place.ok and place.checks["destination_error_m"] <= 0.02
 
 
+def test_a_carry_is_aimed_for_where_the_grasp_pushed_the_object(teacher, monkeypatch):
+    """The Allegro's fingers shove the apple a few centimetres as they close on it: planned as if it
+    stood still, the place misses the plate; planned again from where the physics left it in
+    the hand, it lands there, the record flags what it relies on, and the record executes."""
+    import lfo.skill.plan as plan
+
+    instruction, scene = "Put the apple on the plate", default_scene()
+    result = teacher.teach(None, instruction, "ur5_allegro", scene, grasp_type="power_sphere")
+    record = result.record
+    assert record.feasible, record.rejected_candidates[0].reason
+    aimed = [f for f in record.flags if f.startswith("carry aimed for the object")]
+    moved = int(re.search(r"object (\d+) mm from where it stood", aimed[0]).group(1))
+    assert 10 <= moved <= 60
+    place = next(s for s in record.verification.physics.steps if s.skill is Skill.PLACE)
+    assert place.checks["destination_error_m"] <= 0.02
+    robot = load_robot("ur5_allegro")
+    again = simulate(record, robot, hand_map_for(robot), record_object(record), record_scene(record))
+    assert again.success, again.reason
+    monkeypatch.setattr(plan, "_pushed_in_hand", lambda *args: None)  # planned as if the object stood still
+    unaimed = teacher.teach(None, instruction, "ur5_allegro", scene, grasp_type="power_sphere").record
+    assert not unaimed.feasible
+    assert any(re.search(r"PLACE: the object ended \d+ mm from the destination$", c.reason) for c in unaimed.rejected_candidates)
+
+
 def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):
     """The Allegro's extension grasp of the plate's rim: its motions are clear, but its fingers
     close without touching the 24 mm plate lying on the table: only physics sees it."""

@@ -270,12 +270,9 @@ def plan_skill(
                 _time(robot, steps)
                 plan.clearance = world.last_clearance
                 if physics:
-                    plan.simulation, plan.hand_efforts = _simulate_squeezes(
-                        robot, hand_map, obj, scene, steps, hand_closed, efforts
-                    )
+                    carry = partial(_carried_from, goals, trial, destination, base)
+                    steps, failure = _verify(plan, robot, hand_map, obj, world, candidate.rank, steps, carry, hand_open, efforts, backend)
                     simulated += 1
-                    if not plan.simulation.success:
-                        failure = Stop(f"in physics, {plan.simulation.reason}", steps[0].waypoints[-1].q)
             if failure is None:
                 plan.feasible, plan.candidate, plan.steps, plan.hand_closed = True, trial, steps, hand_closed
                 return plan
@@ -430,6 +427,59 @@ def _simulate_squeezes(robot, hand_map, obj, scene, steps, hand_closed, efforts)
     return first, efforts
 
 
+def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, steps, carry, hand_open, efforts, backend):
+    """Execute the planned ``steps`` in physics (:func:`_simulate_squeezes`; the outcome and the
+    squeeze go into ``plan``): (the steps, None) when it succeeds, else (the steps, a
+    :class:`Stop` saying why not). Where the grasp held but pushed the object, so that it
+    missed its destination, the carry is planned once more from where the physics left the
+    object in the hand (``carry(position)``: the steps for the object at ``position``, m, base
+    frame) and kept, flagged, when that execution succeeds."""
+    scene, closed = world.scene, plan.hand_closed
+    plan.simulation, plan.hand_efforts = _simulate_squeezes(robot, hand_map, obj, scene, steps, closed, efforts)
+    if plan.simulation.success:
+        return steps, None
+    reason = plan.simulation.reason
+    pushed = _pushed_in_hand(plan.simulation, steps, scene)
+    if pushed is not None:
+        again = carry(scene.pose.translation + pushed)
+        failure, _ = _execute(robot, world, rank, again, hand_open, closed, backend, pushed=pushed)
+        if failure is None:
+            _time(robot, again)
+            simulation, squeeze = _simulate_squeezes(robot, hand_map, obj, scene, again, closed, efforts)
+            failure = None if simulation.success else Stop(simulation.reason)
+        moved = f"{np.linalg.norm(pushed) * 1e3:.0f} mm"
+        if failure is None:
+            plan.simulation, plan.hand_efforts, plan.clearance = simulation, squeeze, world.last_clearance
+            plan.flags.append(
+                f"carry aimed for the object {moved} from where it stood, where the simulated grasp pushed it "
+                "(a real grasp may push it otherwise)"
+            )
+            return again, None
+        reason += f"; aimed again for the object {moved} off, where the grasp pushed it: {failure.message}"
+    return steps, Stop(f"in physics, {reason}", steps[0].waypoints[-1].q)
+
+
+def _pushed_in_hand(simulation, steps: list[PlannedStep], scene) -> np.ndarray | None:
+    """How far (m, base frame) the object sat in the hand after the lift from where the plan put
+    it, when the execution failed only by missing a destination (BRING, PLACE); else None. Not
+    lower than planned: a PLACE then presses the object onto its destination rather than
+    letting it drop there, and the object rests on its support as the hand closes."""
+    from lfo.skill.simulate import CARRY
+
+    if not any(outcome.checks.get("destination_error_m", 0.0) > CARRY for outcome in simulation.steps):
+        return None
+    pick = next(i for i, step in enumerate(steps) if step.skill is Skill.PICK)  # a carry starts with the lift
+    rise = steps[pick].waypoints[-1].pose.translation - steps[0].waypoints[-1].pose.translation
+    pushed = simulation.object_poses[pick].translation - (scene.pose.translation + rise)
+    pushed[2] = max(pushed[2], 0.0)
+    return pushed
+
+
+def _carried_from(goals, candidate: GraspCandidate, destination, base, position: np.ndarray) -> list[PlannedStep]:
+    """The grasp and the manipulation of ``goals`` for the object held as if it stood at ``position`` (m)."""
+    return [_grasp_step(candidate)] + manipulation(goals, candidate, position, destination, base)
+
+
 def _grasp_step(candidate: GraspCandidate) -> PlannedStep:
     waypoints = [Waypoint("pre-grasp", candidate.pregrasp, "open"), Waypoint("grasp", candidate.pose, "closed")]
     return PlannedStep(Skill.GRASP, {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, waypoints)
@@ -473,7 +523,7 @@ def _closed(robot, grasp) -> dict[str, float]:
     return {j: closed[j] for j in robot.spec.hand_joints if j in closed}
 
 
-def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand_open, hand_closed, backend):
+def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand_open, hand_closed, backend, pushed=None):
     """Solve the waypoints and the motions between them; fill in each waypoint's ``q`` and ``ik``
     and each step's dense ``path``. (None, None) when all is reached and clear, else (a
     :class:`lfo.skill.paths.Stop` saying why not, the waypoint where it failed).
@@ -481,7 +531,8 @@ def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand
     The pre-grasp is solved from home with seeded restarts and taken only if it and the
     joint-space line from home to it are collision-free; every later waypoint is reached by
     following the straight (screw) motion to it at 5 mm / 2 degree samples, each checked. The
-    hand closes at the grasp (the object then rides with it) and opens at the release.
+    hand closes at the grasp (the object then rides with it, ``pushed`` m from where it stood
+    where given) and opens at the release.
     """
     from robots.ik import REASON_REJECTED, solve
 
@@ -519,7 +570,8 @@ def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand
             q, pose, wp.ik = reached[-1].q, wp.pose, reached[-1]
             if wp.hand == "closed" and grip is None:  # close on the object: from now on it rides with the hand
                 q = world.close(q, hand_closed)
-                grip = robot.fk(q).actInv(world.scene.pose)
+                held = world.scene.pose if pushed is None else pin.SE3(world.scene.pose.rotation, world.scene.pose.translation + pushed)
+                grip = robot.fk(q).actInv(held)
                 clearance = world.holding(q, grip)
             elif wp.hand == "open" and grip is not None and placed is None:  # let go where the hand is
                 q, placed = robot.with_hand(q, hand_open), robot.fk(q) * grip

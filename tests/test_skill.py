@@ -466,6 +466,20 @@ def test_a_pinch_whose_open_hand_is_in_the_table_at_the_grasp_is_refused_without
         assert depth > 20.0 and "table" in entry["links"] and entry["q"] is not None
 
 
+def test_a_wrap_of_a_lying_object_whose_open_hand_is_in_the_table_is_refused_by_its_depth():
+    """The Allegro's medium wrap of the banana lying on the table: the open, opposed thumb at the
+    grasp pose is 37 mm into the table, said at once with the thumb's links (its approach would
+    first touch the table a few millimetres deep, which tells nothing of how far off it is)."""
+    robot = load_robot("ur5_allegro")
+    hand_map = hand_map_for(robot)
+    plan = plan_skill(robot, hand_map, default_catalog()["banana"], default_scene(), "medium_wrap", "pick", physics=False)
+    assert not plan.feasible and plan.rejected
+    for entry in plan.rejected:
+        found = re.search(r"reaches ([\d.]+) mm into the table \(([^)]*)\): it cannot wrap the object there", entry["reason"])
+        assert found and float(found.group(1)) > 30.0, entry["reason"]
+        assert set(found.group(2).split(", ")) <= {"link_14.0", "link_15.0", "link_15.0_tip"} and "table" in entry["links"]
+
+
 def test_a_wrap_around_a_short_standing_object_slides_up_it_out_of_the_table():
     """The Allegro's large-diameter wrap around the 82 mm mug: at the stated grip height its
     lowest finger is 28 mm in the table, so the wrap is raised until it clears it (the palm still

@@ -255,7 +255,8 @@ def plan_skill(
         plan.candidates_tried += 1
         hand_closed = plan.hand_closed
         # Where the open hand at the grasp reaches into the table, a pinch may hold the object
-        # nearer the fingertips and a wrap around a standing object may slide up it.
+        # nearer the fingertips and a wrap around a standing object may slide up it; any other
+        # wrap is refused there and then.
         if grasp.contact == "pads":
             trials = _pinch_backs(robot, world, candidate, hand_open, backend)
         else:
@@ -357,21 +358,25 @@ def _pinch_backs(robot, world: SkillWorld, candidate: GraspCandidate, hand_open,
 
 def _wrap_raises(
     robot, world: SkillWorld, candidate: GraspCandidate, hand_open, backend, frame, grasp, obj
-) -> list[GraspCandidate]:
+) -> list[GraspCandidate] | Stop:
     """A palm grasp from the side, its grip axis upright (a wrap around a standing object): where
     the open hand at the grasp reaches into the table (a wide hand's lowest finger, around a
     short object), the wrap slid up the object by the first of :data:`RAISE` that lifts it out,
-    the palm centre still :data:`TOP_MARGIN` below the object's top; else the candidate as it is."""
+    the palm centre still :data:`TOP_MARGIN` below the object's top; else the candidate as it is.
+    Any other palm grasp (around a lying object, from above) whose open hand at the grasp
+    reaches into the table: a :class:`Stop` (its approach cannot end clear of the table)."""
     across = candidate.pose.rotation @ hand_grip_axes(frame.axes(), grasp)[0]
     upright = world.scene.pose.rotation[:, 2]
-    if abs(float(across @ UP)) < 0.9 or float(upright @ UP) < 0.99:
-        return [candidate]
     probe = _hand_in_table(robot, world, candidate, hand_open, backend)
     if probe is None or probe[0] == 0.0:
         return [candidate]
+    depth, q, links = probe
+    if abs(float(across @ UP)) < 0.9 or float(upright @ UP) < 0.99:
+        hand = ", ".join(link for link in links if link in world.contact_links)
+        return Stop(f"the open hand at the grasp reaches {depth * 1e3:.1f} mm into the table ({hand}): it cannot wrap the object there", q, links)
     top = float(world.scene.pose.translation[2]) + max(p.top() for p in object_primitives(obj))
     palm = float((candidate.pose * np.asarray(frame.palm, dtype=float))[2])
-    raise_by = next((r for r in RAISE if r >= probe[0] and palm + r <= top - TOP_MARGIN), None)
+    raise_by = next((r for r in RAISE if r >= depth and palm + r <= top - TOP_MARGIN), None)
     return [candidate] if raise_by is None else [_raised(candidate, raise_by)]
 
 

@@ -292,16 +292,32 @@ def test_a_carry_is_aimed_for_where_the_grasp_pushed_the_object(teacher, monkeyp
 
 
 def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):
-    """The Allegro's extension grasp of the plate's rim: its motions are clear, but its fingers
-    close without touching the 24 mm plate lying on the table: only physics sees it."""
-    record = teacher.teach(None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type").record
+    """The Allegro's power sphere around the peach: its motions are clear and its fingers close
+    onto the peach where it stands, but closing they shove it out of the hand: only physics
+    sees it."""
+    record = teacher.teach(None, "Pick up the peach", "ur5_allegro", default_scene(), grasp_type="power_sphere").record
     assert not record.feasible
     physics = [c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")]
-    assert len(physics) >= 2 and set(physics) == {"in physics, GRASP: the hand closed without touching the object"}
+    assert physics and physics[0] == "in physics, GRASP: the hand closed without touching the object"
     kinematic = teacher.teach(
-        None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type", physics=False
+        None, "Pick up the peach", "ur5_allegro", default_scene(), grasp_type="power_sphere", physics=False
     ).record
     assert kinematic.feasible and kinematic.verification.physics is None
+
+
+def test_fingers_that_close_short_of_the_object_are_refused_before_physics(teacher):
+    """The Allegro's extension grasp of the plate's rim: the motions are clear, but its fingers,
+    closed to the map's command, stay centimetres from the 24 mm plate lying on the table: said
+    by the kinematic check, not left to the physics."""
+    for physics in (True, False):
+        record = teacher.teach(
+            None, "Pick up the plate", "ur5_allegro", default_scene(), grasp_type="extension_type", physics=physics
+        ).record
+        assert not record.feasible
+        missed = [c for c in record.rejected_candidates if "its fingers close without reaching the object" in c.reason]
+        assert missed and not any(c.reason.startswith("in physics") for c in record.rejected_candidates)
+        nearest = float(re.search(r"the nearest ([\d.]+) mm from it", missed[0].reason).group(1))
+        assert nearest > 5.0 and missed[0].q is not None
 
 
 def test_feasible_plans_are_collision_free_sample_by_sample_when_checked_again(teacher):

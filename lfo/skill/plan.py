@@ -33,6 +33,7 @@ RAISE = (0.005, 0.01, 0.015, 0.02, 0.025, 0.03)  # m: how far a side wrap may sl
 TOP_MARGIN = 0.005  # m: a raised wrap keeps the palm centre this far below the object's top
 PROBE_RESTARTS = 4  # IK restarts for a look at the open hand at a grasp pose (unreached: no pruning)
 PHYSICS_TRIES = 4  # candidates simulated at most before a plan gives up
+MISSED = 0.005  # m: a hand closed to its command whose contact links all stay further from the object misses it
 STAGES = ("in physics", "closing the hand", "opening the hand", "moving to")  # a rejection's stage: the first got furthest
 RETREAT = 0.10  # m, along the depart direction
 WIPE_STROKE = 0.10  # m, either side
@@ -291,9 +292,12 @@ def refusal_kind(reason: str) -> str:
     hand" (the grip's span and the hand's opening), "out of reach" (IK), "in the way" (the hand
     or the arm would overlap the table, the object or itself, on the way or at the grasp), "no
     smooth path" (IK lost a straight motion, or a joint would jump), "not held in physics",
-    "no grip" (the object has none for the grasp type), else "other"."""
+    "fingers miss it" (closed to the map's command, they stop short of the object), "no grip"
+    (the object has none for the grasp type), else "other"."""
     if reason.startswith("in physics"):
         return "not held in physics"
+    if "close without reaching the object" in reason:
+        return "fingers miss it"
     if reason.startswith("object span"):
         return "too wide for the hand"
     if reason.startswith("IK for"):
@@ -575,6 +579,10 @@ def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand
             q, pose, wp.ik = reached[-1].q, wp.pose, reached[-1]
             if wp.hand == "closed" and grip is None:  # close on the object: from now on it rides with the hand
                 q = world.close(q, hand_closed)
+                reach = world.reach(q)
+                if reach > MISSED:  # physics would say the hand closed without touching the object
+                    message = f"closing the hand at {wp.name!r}: its fingers close without reaching the object (the nearest {reach * 1e3:.1f} mm from it)"
+                    return Stop(message, q), wp.name
                 held = world.scene.pose if pushed is None else pin.SE3(world.scene.pose.rotation, world.scene.pose.translation + pushed)
                 grip = robot.fk(q).actInv(held)
                 clearance = world.holding(q, grip)

@@ -96,6 +96,14 @@ class SkillWorld:
         )
         return Clearance(min([self.world.margin, *(c.distance for c in kept)]), kept)
 
+    def reach(self, q: np.ndarray) -> float:
+        """How near (m) the hand's contact links come to the object resting where the scene put
+        it (the collision margin, 2 cm, where none comes that near)."""
+        self.world.move(OBJECT, self.scene.pose)
+        links = set(self.contact_links)
+        near = [c.distance for c in self.world.check(q).contacts if {c.first, c.second} - {OBJECT} <= links and OBJECT in (c.first, c.second)]
+        return min(near, default=self.world.margin)
+
     def holding(self, q: np.ndarray, grip: pin.SE3) -> Clearance:
         """The hand holds the object (``grip``: the object frame in the tool frame)."""
         self.world.move(OBJECT, self.robot.fk(q) * grip)

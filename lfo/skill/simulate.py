@@ -204,7 +204,7 @@ class PhysicsScene:
             hand = name in robot.spec.hand_joints
             limit = efforts.get(name) if hand and name in efforts else robot.effort_limit(name)
             kp = HAND_KP if hand else ARM_KP
-            if hand and model.joints[j].shortname().startswith("JointModelP"):
+            if hand and robot.is_prismatic(name):
                 kp = FINGER_KP
             actuator = spec.add_actuator(name=f"servo/{name}", target=_joint(spec, name, prefix))
             actuator.trntype = mujoco.mjtTrn.mjTRN_JOINT

@@ -31,7 +31,7 @@ after the hold, as an outside check may judge).
 
 ``--carries`` instead plans every pair that lifts in the default scene for a bring and for a
 place to the scene's default spot, and counts those that succeed in physics, those of them
-whose carry was aimed for where the grasp pushed the object, and the median miss.
+whose carry was aimed for where the grasp left the object in the hand, and the median miss.
 
 Seconds per pair are medians: planning without physics, one nominal simulation, and the whole
 physics check of a plan (nominal, then the stress variants when it succeeds).
@@ -213,7 +213,7 @@ def solver_sensitivity(robot_name: str) -> None:
 def carries(robot_name: str) -> None:
     """Every pair the planner lifts in the default scene, planned for a bring and a place to the
     scene's default spot: how many succeed in physics, and how many of those needed the carry
-    aimed for where the grasp pushed the object."""
+    aimed for where the grasp left the object in the hand."""
     from lfo.skill.plan import plan_skill
     from lfo.skill.scene import default_scene
 
@@ -231,7 +231,7 @@ def carries(robot_name: str) -> None:
             aimed[task] += any(f.startswith("carry aimed") for f in plan.flags)
             errors[task] += [s.checks["destination_error_m"] for s in plan.simulation.steps if "destination_error_m" in s.checks]
     print(f"\n{robot_name}: the {lifted} pairs lifted in the default scene, carried to the default spot")
-    print(f"{'task':6s} {'succeed':>7s} {'of them aimed where the grasp pushed the object':>48s} {'median miss mm':>14s}")
+    print(f"{'task':6s} {'succeed':>7s} {'of them aimed where the grasp left the object':>48s} {'median miss mm':>14s}")
     for task in ("bring", "place"):
         miss = statistics.median(errors[task]) * 1e3 if errors[task] else float("nan")
         print(f"{task:6s} {done[task]:7d} {aimed[task]:48d} {miss:14.1f}")

@@ -86,7 +86,7 @@ def test_a_clause_that_cannot_be_part_of_the_plan_is_flagged_not_dropped(teacher
 
 def test_a_failed_main_clause_says_why_and_partial_keeps_the_feasible_prefix(teacher, scene):
     # The cracker box slips a few centimetres in the Allegro's fingertips as it is carried, so a
-    # place on the plate misses it in physics, aimed for where the grasp pushed it or not; a
+    # place on the plate misses it in physics, aimed for where the grasp left it or not; a
     # plain pick holds.
     text = "Put the cracker box on the plate"
     whole = teach(teacher, text, scene, "ur5_allegro", "sphere_4_finger", physics=True)

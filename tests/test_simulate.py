@@ -268,9 +268,10 @@ def test_a_place_ends_at_the_destination(teacher):
 
 
 def test_a_carry_is_aimed_for_where_the_grasp_pushed_the_object(teacher, monkeypatch):
-    """The Allegro's fingers shove the apple a few centimetres as they close on it: planned as if it
-    stood still, the place misses the plate; planned again from where the physics left it in
-    the hand, it lands there, the record flags what it relies on, and the record executes."""
+    """The apple ends the Allegro's lift a few centimetres from where the plan put it in the hand
+    (moved as the fingers close and it settles between them): planned as if it stayed put, the
+    place misses; planned again from where the physics left it in the hand, it lands there,
+    the record flags what it relies on, and the record executes."""
     import lfo.skill.plan as plan
 
     instruction, scene = "Put the apple on the plate", default_scene()

@@ -439,8 +439,8 @@ def _simulate_squeezes(robot, hand_map, obj, scene, steps, hand_closed, efforts)
 def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, steps, carry, hand_open, efforts, backend):
     """Execute the planned ``steps`` in physics (:func:`_simulate_squeezes`; the outcome and the
     squeeze go into ``plan``): (the steps, None) when it succeeds, else (the steps, a
-    :class:`Stop` saying why not). Where the grasp held but pushed the object, so that it
-    missed its destination, the carry is planned once more from where the physics left the
+    :class:`Stop` saying why not). Where the grasp held but moved the object in the hand, so
+    that it missed its destination, the carry is planned once more from where the physics left the
     object in the hand (``carry(position)``: the steps for the object at ``position``, m, base
     frame) and kept, flagged, when that execution succeeds."""
     scene, closed = world.scene, plan.hand_closed
@@ -460,11 +460,11 @@ def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, step
         if failure is None:
             plan.simulation, plan.hand_efforts, plan.clearance = simulation, squeeze, world.last_clearance
             plan.flags.append(
-                f"carry aimed for the object {moved} from where it stood, where the simulated grasp pushed it "
-                "(a real grasp may push it otherwise)"
+                f"carry aimed for the object {moved} from where it stood, where the simulated grasp left it in the hand "
+                "(a real grasp may leave it elsewhere)"
             )
             return again, None
-        reason += f"; aimed again for the object {moved} off, where the grasp pushed it: {failure.message}"
+        reason += f"; aimed again for the object {moved} off, where the grasp left it: {failure.message}"
     return steps, Stop(f"in physics, {reason}", steps[0].waypoints[-1].q)
 
 

@@ -157,7 +157,7 @@ def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_ref
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert not spatula.feasible
     reasons = [c.reason for c in spatula.rejected_candidates]
-    lift_failed = r"in physics, (with [^:]+: )?PICK: the object (rose -?\d+ mm, not 80|(slipped \d+ mm|swung \d+ deg) in the hand)"
+    lift_failed = r"in physics, (with [^:]+: )?PICK: the object (rose -?\d+ mm, not 80|(slipped \d+ mm|swung \d+ deg) in the hand|fell out of the hand)"
     assert reasons and all(re.match(lift_failed, r) for r in reasons), reasons
     assert any("swung" in r for r in reasons), reasons
     sponge = teacher.teach(None, "Pick up the sponge", "panda", default_scene(), grasp_type="prismatic_4_finger").record
@@ -290,6 +290,19 @@ def test_a_carry_is_aimed_for_where_the_grasp_pushed_the_object(teacher, monkeyp
     unaimed = teacher.teach(None, instruction, "ur5_allegro", scene, grasp_type="power_sphere").record
     assert not unaimed.feasible
     assert any(re.search(r"PLACE: the object ended \d+ mm from the destination$", c.reason) for c in unaimed.rejected_candidates)
+
+
+def test_an_object_that_leaves_the_hand_is_said_to_have_fallen_out_not_slipped(teacher):
+    """The Panda's jaws tip the apple to pour it into the bowl and it drops out of them: the
+    reason says it fell out of the hand, not that it slipped metres in it."""
+    from lfo.skill.scene import parse_scene
+
+    scene = parse_scene({"pose": [0.5, 0.05, 0.0], "objects": [{"name": "bowl", "object": "metal_bowl", "pose": [0.35, 0.25, 0.0]}]}, "s")
+    record = teacher.teach(None, "Pour the apple into the bowl", "panda", scene, grasp_type="power_sphere").record
+    assert not record.feasible
+    reasons = [c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")]
+    assert "in physics, ROTATE: the object fell out of the hand" in reasons, reasons
+    assert not any("slipped" in r and re.search(r"slipped \d{4,} mm", r) for r in reasons), reasons
 
 
 def test_a_grasp_that_does_not_hold_is_refused_with_the_physics_reason(teacher):

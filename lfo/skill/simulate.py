@@ -669,7 +669,8 @@ class _Run:
             elif turned > SWUNG and swing > DROP:
                 problem = f"the object swung {math.degrees(turned):.0f} deg in the hand, its centre of mass {swing * 1e3:.0f} mm"
         if problem is None and drift > DROP:
-            problem = f"the object slipped {drift * 1e3:.0f} mm in the hand"
+            held = {a if b == OBJECT else b for a, b, _ in p.contacts() if OBJECT in (a, b)} & p.contact_links
+            problem = f"the object slipped {drift * 1e3:.0f} mm in the hand" if held else "the object fell out of the hand"
         if problem is None and kind in (Skill.BRING, Skill.PLACE):
             goal = step.destination + (LIFT_OFFSET if kind is Skill.BRING else 0.0)
             error = float(np.linalg.norm(p.object_pose().translation - goal))

@@ -316,6 +316,26 @@ def test_cli_check_map(tmp_path):
     assert pairs[("apple", "power_sphere")]["hand_efforts"] == {"panda_finger_joint1": 20.0, "panda_finger_joint2": 20.0}
     assert pairs[("mug", "large_diameter")]["hand_efforts"] is None
     assert (tmp_path / "check.json").exists() and Image.open(tmp_path / "check.png").size[0] > 0
+    assert d["task"] == "pick" and pairs[("apple", "power_sphere")]["destination_error_m"] is None
+
+
+def test_check_map_plans_a_place_for_every_pair_and_says_how_far_each_carry_was_aimed():
+    """The Allegro places the apple on the default spot in both its grasps, each carry aimed for
+    where the grasp left the apple in the hand, and ends within 2 cm of the spot; the cracker box
+    in its sphere grasp slips too far while carried and is refused for the miss."""
+    r = run_lfo("check-map", "--robot", "ur5_allegro", "--objects", "apple,cracker_box", "--task", "place", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    pairs = {(p["object"], p["grasp_type"]): p for p in d["pairs"]}
+    assert d["task"] == "place"
+    for grasp in ("power_sphere", "sphere_4_finger"):
+        apple = pairs[("apple", grasp)]
+        assert apple["feasible"] and apple["destination_error_m"] <= 0.02 and 0.01 < apple["carry_aimed_m"] < 0.06, apple
+    box = pairs[("cracker_box", "sphere_4_finger")]
+    assert not box["feasible"] and re.search(r"PLACE: the object ended \d+ mm from the destination", box["reason"])
+    assert box["destination_error_m"] is None and box["carry_aimed_m"] is None
+    r = run_lfo("check-map", "--robot", "panda", "--task", "pour")
+    assert r.returncode == 2 and "invalid choice: 'pour'" in r.stderr
 
 
 def test_check_map_says_what_keeps_each_refused_pair_from_being_planned():

@@ -10,6 +10,7 @@ from lfo.cli.output import emit_json, table
 from lfo.cli.values import add_engine, add_hand_box, integer
 
 EXIT_SIMULATION_FAILED = 6
+CHECKED_TASKS = ("pick", "bring", "place")  # what check-map may plan every pair for
 
 
 def register(commands) -> None:
@@ -79,6 +80,9 @@ def register(commands) -> None:
     p.add_argument("-o", "--output", metavar="DIR", help="write check.json and a contact sheet check.png here")
     p.add_argument("--json", action="store_true")
     p.add_argument("--no-physics", action="store_true", help="skip the simulated lift (faster; collisions still checked)")
+    p.add_argument(
+        "--task", choices=CHECKED_TASKS, default="pick", help="what every pair is planned for: a pick (default), or a bring or place to the default spot"
+    )
     p.set_defaults(run=run_check_map)
 
     p = commands.add_parser(
@@ -498,7 +502,7 @@ def run_check_map(args) -> int:
     rows, plans = [], []
     for key in keys:
         for grasp in db.entries[key].support:
-            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=not args.no_physics)
+            plan = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, args.task, physics=not args.no_physics)
             grasp_wp = plan.steps[0].waypoints[-1] if plan.feasible else None
             span = plan.candidate.span if plan.candidate else None
             reason = None if plan.feasible else furthest_reason(plan.rejected)
@@ -517,6 +521,10 @@ def run_check_map(args) -> int:
                     **_physics_columns(plan),
                     # the squeeze the physics verified (the map's efforts, or one of its effort_scales)
                     "hand_efforts": dict(plan.hand_efforts) if plan.feasible and plan.simulation else None,
+                    # bring, place: how far from the destination the object ended, and how far the carry was
+                    # aimed from where the object stood (where the simulated grasp left it in the hand)
+                    "destination_error_m": _destination_error(plan),
+                    "carry_aimed_m": plan.carry_aimed_m if plan.feasible else None,
                     "approximated": hand_map[grasp].approximated,
                 }
             )
@@ -528,12 +536,12 @@ def run_check_map(args) -> int:
         os.makedirs(args.output, exist_ok=True)
         write_atomic(
             os.path.join(args.output, "check.json"),
-            json.dumps({"robot": robot.name, "hand": hand_map.hand, "feasible": feasible, "pairs": rows}, indent=2)
+            json.dumps({"robot": robot.name, "hand": hand_map.hand, "task": args.task, "feasible": feasible, "pairs": rows}, indent=2)
             + "\n",
         )
         _contact_sheet(robot, rows, plans, os.path.join(args.output, "check.png"))
     if args.json:
-        emit_json({"robot": robot.name, "hand": hand_map.hand, "feasible": feasible, "pairs": rows})
+        emit_json({"robot": robot.name, "hand": hand_map.hand, "task": args.task, "feasible": feasible, "pairs": rows})
         return 0
     print(
         table(
@@ -558,8 +566,18 @@ def run_check_map(args) -> int:
     )
     kinds = Counter(r["refused_for"] for r in rows if r["refused_for"])
     refused = "; refused: " + ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items(), key=lambda kv: (-kv[1], kv[0]))) if kinds else ""
-    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{refused}")
+    task = "" if args.task == "pick" else f" for a {args.task}"
+    aimed = sum(r["carry_aimed_m"] is not None for r in rows)
+    aimed = f" ({aimed} of them with the carry aimed for where the simulated grasp left the object)" if aimed else ""
+    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{task}{aimed}{refused}")
     return 0
+
+
+def _destination_error(plan) -> float | None:
+    """How far (m) the object of a feasible plan's simulated BRING or PLACE ended from its destination."""
+    sim = plan.simulation if plan.feasible else None
+    misses = [s.checks["destination_error_m"] for s in sim.steps if "destination_error_m" in s.checks] if sim else []
+    return max(misses) if misses else None
 
 
 def _squeeze(robot, efforts: dict | None) -> str:

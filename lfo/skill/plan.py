@@ -100,6 +100,7 @@ class Plan:
     hand_efforts: dict[str, float] = field(default_factory=dict)
     clearance: float | None = None  # m: the smallest clearance along the chosen plan's paths
     simulation: object | None = None  # lfo.skill.simulate.Simulation of the chosen plan
+    carry_aimed_m: float | None = None  # m: how far from where it stood the carry was aimed for the object (see _verify)
 
 
 def _turned(pose: pin.SE3, axis: np.ndarray, centre: np.ndarray, angle: float) -> pin.SE3:
@@ -459,6 +460,7 @@ def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, step
         moved = f"{np.linalg.norm(pushed) * 1e3:.0f} mm"
         if failure is None:
             plan.simulation, plan.hand_efforts, plan.clearance = simulation, squeeze, world.last_clearance
+            plan.carry_aimed_m = round(float(np.linalg.norm(pushed)), 4)
             plan.flags.append(
                 f"carry aimed for the object {moved} from where it stood, where the simulated grasp left it in the hand "
                 "(a real grasp may leave it elsewhere)"

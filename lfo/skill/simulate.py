@@ -292,6 +292,10 @@ class PhysicsScene:
         pairs = self.owner[d.contact.geom[: d.ncon]]
         return [(a, b, float(dist)) for (a, b), dist in zip(pairs, d.contact.dist[: d.ncon], strict=True)]
 
+    def hand_on_object(self) -> set[str]:
+        """The hand's contact links touching the object now."""
+        return {a if b == OBJECT else b for a, b, _ in self.contacts() if OBJECT in (a, b)} & self.contact_links
+
     def step(self, seconds: float) -> None:
         self._mj.mj_step(self.model, self.data, nstep=max(1, round(seconds / TIMESTEP)))
 
@@ -640,8 +644,7 @@ class _Run:
             return True, StepOutcome(kind.value, problem is None, checks, problem)
         if kind is Skill.RELEASE:
             self._watch(0.3)
-            still = {a if b == OBJECT else b for a, b, _ in p.contacts() if OBJECT in (a, b)}
-            checks["released"] = not (still & p.contact_links)
+            checks["released"] = not p.hand_on_object()
             if not checks["released"]:
                 problem = "the hand went away with the object still in it"
             return False, StepOutcome(kind.value, problem is None, checks, problem)
@@ -669,8 +672,7 @@ class _Run:
             elif turned > SWUNG and swing > DROP:
                 problem = f"the object swung {math.degrees(turned):.0f} deg in the hand, its centre of mass {swing * 1e3:.0f} mm"
         if problem is None and drift > DROP:
-            held = {a if b == OBJECT else b for a, b, _ in p.contacts() if OBJECT in (a, b)} & p.contact_links
-            problem = f"the object slipped {drift * 1e3:.0f} mm in the hand" if held else "the object fell out of the hand"
+            problem = f"the object slipped {drift * 1e3:.0f} mm in the hand" if p.hand_on_object() else "the object fell out of the hand"
         if problem is None and kind in (Skill.BRING, Skill.PLACE):
             goal = step.destination + (LIFT_OFFSET if kind is Skill.BRING else 0.0)
             error = float(np.linalg.norm(p.object_pose().translation - goal))

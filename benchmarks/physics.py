@@ -229,7 +229,7 @@ def carries(robot_name: str) -> None:
                 continue
             done[task] += 1
             aimed[task] += any(f.startswith("carry aimed") for f in plan.flags)
-            errors[task] += [s.checks["destination_error_m"] for s in plan.simulation.steps if "destination_error_m" in s.checks]
+            errors[task].append(plan.simulation.destination_error_m)
     print(f"\n{robot_name}: the {lifted} pairs lifted in the default scene, carried to the default spot")
     print(f"{'task':6s} {'succeed':>7s} {'of them aimed where the grasp left the object':>48s} {'median miss mm':>14s}")
     for task in ("bring", "place"):

@@ -523,7 +523,7 @@ def run_check_map(args) -> int:
                     "hand_efforts": dict(plan.hand_efforts) if plan.feasible and plan.simulation else None,
                     # bring, place: how far from the destination the object ended, and how far the carry was
                     # aimed from where the object stood (where the simulated grasp left it in the hand)
-                    "destination_error_m": _destination_error(plan),
+                    "destination_error_m": plan.simulation.destination_error_m if plan.feasible and plan.simulation else None,
                     "carry_aimed_m": plan.carry_aimed_m if plan.feasible else None,
                     "approximated": hand_map[grasp].approximated,
                 }
@@ -571,13 +571,6 @@ def run_check_map(args) -> int:
     aimed = f" ({aimed} of them with the carry aimed for where the simulated grasp left the object)" if aimed else ""
     print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{task}{aimed}{refused}")
     return 0
-
-
-def _destination_error(plan) -> float | None:
-    """How far (m) the object of a feasible plan's simulated BRING or PLACE ended from its destination."""
-    sim = plan.simulation if plan.feasible else None
-    misses = [s.checks["destination_error_m"] for s in sim.steps if "destination_error_m" in s.checks] if sim else []
-    return max(misses) if misses else None
 
 
 def _squeeze(robot, efforts: dict | None) -> str:

@@ -457,10 +457,11 @@ def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, step
             _time(robot, again)
             simulation, squeeze = _simulate_squeezes(robot, hand_map, obj, scene, again, closed, efforts)
             failure = None if simulation.success else Stop(simulation.reason)
-        moved = f"{np.linalg.norm(pushed) * 1e3:.0f} mm"
+        aimed = float(np.linalg.norm(pushed))
+        moved = f"{aimed * 1e3:.0f} mm"
         if failure is None:
             plan.simulation, plan.hand_efforts, plan.clearance = simulation, squeeze, world.last_clearance
-            plan.carry_aimed_m = round(float(np.linalg.norm(pushed)), 4)
+            plan.carry_aimed_m = round(aimed, 4)
             plan.flags.append(
                 f"carry aimed for the object {moved} from where it stood, where the simulated grasp left it in the hand "
                 "(a real grasp may leave it elsewhere)"
@@ -477,7 +478,7 @@ def _pushed_in_hand(simulation, steps: list[PlannedStep], scene) -> np.ndarray |
     letting it drop there, and the object rests on its support as the hand closes."""
     from lfo.skill.simulate import CARRY
 
-    if not any(outcome.checks.get("destination_error_m", 0.0) > CARRY for outcome in simulation.steps):
+    if (simulation.destination_error_m or 0.0) <= CARRY:
         return None
     pick = next(i for i, step in enumerate(steps) if step.skill is Skill.PICK)  # a carry starts with the lift
     rise = steps[pick].waypoints[-1].pose.translation - steps[0].waypoints[-1].pose.translation

@@ -129,6 +129,13 @@ class Simulation:
         """How far the first PICK step lifted the object (m); None without one."""
         return next((s.checks.get("lifted_m") for s in self.steps if s.skill == Skill.PICK.value), None)
 
+    @property
+    def destination_error_m(self) -> float | None:
+        """How far (m) the object ended from its destination, the furthest over the BRING and
+        PLACE steps executed; None without one."""
+        errors = [s.checks["destination_error_m"] for s in self.steps if "destination_error_m" in s.checks]
+        return max(errors) if errors else None
+
     def to_dict(self) -> dict:
         return {
             "success": self.success,

@@ -133,12 +133,13 @@ def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
 
 @pytest.mark.parametrize(
     "what, grasp, squeeze",
-    [("chip can", "sphere_4_finger", 70.0), ("fork", "tripod", 2.0)],
+    [("chip can", "sphere_4_finger", 70.0), ("fork", "tripod", 2.0), ("spoon", "tripod", 5.0)],
 )
 def test_a_firmer_or_a_gentler_squeeze_is_kept_where_the_grasps_own_does_not_hold(teacher, what, grasp, squeeze):
-    """At 20 N a jaw the chip can's top pinch turns out of the jaws and the fork's light handle is
-    pushed out (with soft contacts): the planner keeps the first of the map's effort scales that
-    holds, 70 N and 2 N, records it, and the record executes as planned."""
+    """At 20 N a jaw the chip can's top pinch turns out of the jaws and the light handles of the
+    fork and the spoon are pushed down (with soft contacts): the planner keeps the first of the
+    map's effort scales that holds, 70, 2 and 5 N, records it, and the record executes as planned.
+    The jaws press with their effort, however thin the handle (not with the servo's overshoot)."""
     record = teacher.teach(None, f"Pick up the {what}", "panda", default_scene(), grasp_type=grasp).record
     assert record.feasible, [c.reason for c in record.rejected_candidates]
     grasp_step = record.skills[0]
@@ -152,14 +153,13 @@ def test_a_firmer_or_a_gentler_squeeze_is_kept_where_the_grasps_own_does_not_hol
 
 def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_refused_by_its_handle(teacher):
     """The jaws on the spatula's round handle, 45 mm from its centre of mass, cannot carry it up:
-    it pivots about the line between the pads and slides out. A gentle squeeze (2 N) carries
-    it up, hanging 39 deg from where the jaws took it: swung, not held."""
+    with point contacts it pivots about the line between the pads and slides 23 mm down them."""
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert not spatula.feasible
     reasons = [c.reason for c in spatula.rejected_candidates]
     lift_failed = r"in physics, (with [^:]+: )?PICK: the object (rose -?\d+ mm, not 80|(slipped \d+ mm|swung \d+ deg) in the hand|fell out of the hand)"
     assert reasons and all(re.match(lift_failed, r) for r in reasons), reasons
-    assert any("swung" in r for r in reasons), reasons
+    assert any("slipped" in r or "swung" in r for r in reasons), reasons
     sponge = teacher.teach(None, "Pick up the sponge", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     # the catalog's edge grip is 14 mm thick but the jaws close along the 114 mm sponge: turned, 72 mm
     assert sponge.feasible and sponge.skills[0].grip.startswith("edge across 72 mm"), sponge.skills[0].grip

@@ -385,13 +385,27 @@ def _execute(robot, hand_map, obj, scene, motions, closed, efforts, variant, fra
         lifts = [i for i, m in enumerate(motions) if m.skill is Skill.PICK]
         motions = motions[: lifts[0] + 1] if lifts else motions
     physics = PhysicsScene(robot, hand_map, obj, scene, efforts, variant)
-    run = _Run(physics, motions, robot.with_hand(robot.home, closed))
+    run = _Run(physics, motions, _squeezing(robot, closed, efforts, motions[0].positions[0]))
     if frames is None:
         return run.execute(resume), run.resume_point()
     sink = _Mp4(frames) if frames.suffix == ".mp4" else _PngFolder(frames)
     with _Frames(physics, sink) as camera:
         run.on_tick = camera.capture
         return run.execute(resume), run.resume_point()
+
+
+def _squeezing(robot, closed: dict, efforts: dict, start: np.ndarray) -> np.ndarray:
+    """The servo targets of the closed hand: ``closed``, and each prismatic finger with an effort
+    aimed that much further over its servo's stiffness (past its limit, if need be), so that it
+    presses with its effort wherever the object stops it, as a force-controlled gripper does: a
+    stiff servo aimed at the closed posture would press a thin handle with the few millimetres
+    of its overshoot (the fork's 5 mm handle with 5 N of a jaw's 20)."""
+    q = robot.with_hand(robot.home, closed)
+    for name, effort in efforts.items():
+        i = robot.hand_q[robot.spec.hand_joints.index(name)]
+        if robot.is_prismatic(name) and q[i] != start[i]:
+            q[i] += math.copysign(effort / FINGER_KP, q[i] - start[i])
+    return q
 
 
 def simulate_record(path, *, scene=None, frames=None, video=None, warn=None) -> Simulation:

@@ -11,7 +11,7 @@ import pytest
 from grasp_map.catalog import default_catalog
 from grasp_map.hand_map import hand_map_for
 from lfo.affordance import AffordanceDB
-from lfo.skill.plan import plan_skill
+from lfo.skill.plan import plan_skill, refusal_kind
 from lfo.skill.record import Skill, record_object, record_scene, save_record
 from lfo.skill.scene import default_scene
 from lfo.skill.simulate import (
@@ -96,11 +96,26 @@ def test_the_panda_lifts_a_bowl_and_a_wine_glass_by_the_rim_jaws_square_to_the_l
 
 
 def test_a_heavy_pan_turning_out_of_the_jaws_is_refused_saying_so(teacher):
-    """0.95 kg hanging 0.25 m from a round handle the jaws close across: the weight turns it."""
+    """0.95 kg hanging 0.25 m from a round handle the jaws close across: the weight turns it.
+    At the pads' contacts, as point contacts, holding its weight's 2.3 N m about the handle takes
+    over 200 N of grip where the jaws give 40: the refusal says so, whatever the dynamics."""
     record = teacher.teach(None, "Pick up the skillet", "panda", default_scene(), grasp_type="small_diameter").record
     assert not record.feasible
     reason = record.rejected_candidates[0].reason
     assert reason.startswith("in physics, PICK: the object rose") and "deg in the hand" in reason
+    needed, grip = map(float, re.search(r"its weight needs a grip of at least (\d+) N, the hand pressed with (\d+) N", reason).groups())
+    assert needed > 200 and 36 <= grip <= 44, reason
+    assert refusal_kind(reason) == "cannot hold its weight"
+
+
+def test_a_level_pinch_needs_a_grip_of_its_weight_and_the_jaws_press_with_their_effort():
+    """Two jaws across the chip can's body: level contact normals and friction 1, so the least
+    grip that holds it is its weight (0.205 kg: 2.01 N); each jaw presses with its 20 N."""
+    robot = load_robot("panda")
+    plan = plan_skill(robot, hand_map_for(robot), default_catalog()["chip_can"], default_scene(), "large_diameter", "pick")
+    assert plan.feasible, plan.rejected
+    quality = plan.simulation.grasp_quality
+    assert quality["weight_grip_n"] == pytest.approx(0.205 * 9.81, rel=0.03) and quality["grip_n"] == pytest.approx(40.0, rel=0.05)
 
 
 def test_fingertips_pressing_on_a_thin_handle_are_refused_saying_so(teacher):
@@ -149,6 +164,7 @@ def test_a_firmer_or_a_gentler_squeeze_is_kept_where_the_grasps_own_does_not_hol
     hand_map = hand_map_for(robot).model_copy(update={"effort_scales": [1.0]})
     plan = plan_skill(robot, hand_map, default_catalog()[record.object.key], default_scene(), grasp, "pick")
     assert not plan.feasible and plan.hand_efforts == {"panda_finger_joint1": 20.0, "panda_finger_joint2": 20.0}
+    assert plan.simulation.grasp_quality["grip_n"] == pytest.approx(2 * 20.0, rel=0.1)
 
 
 def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_refused_by_its_handle(teacher):

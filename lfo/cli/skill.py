@@ -449,7 +449,7 @@ def run_simulate(args) -> int:
         quality = result.grasp_quality
         print(
             f"grasp: {quality['contacts']} contact points on {', '.join(quality['links']) or 'no link'}, "
-            f"epsilon {quality['epsilon']:.3f}; deepest contact {result.max_penetration_m * 1e3:.1f} mm"
+            f"epsilon {quality['epsilon']:.3f}, {_weight_grip(quality)}; deepest contact {result.max_penetration_m * 1e3:.1f} mm"
         )
         for variant in result.variants:
             print(f"under {variant['name']}: " + ("ok" if variant["success"] else f"FAILED ({variant['reason']})"))
@@ -530,18 +530,15 @@ def run_check_map(args) -> int:
             )
             plans.append(plan)
     feasible = sum(r["feasible"] for r in rows)
+    summary = {"robot": robot.name, "hand": hand_map.hand, "task": args.task, "feasible": feasible, "pairs": rows}
     if args.output:
         from lfo_base.atomic import write_atomic
 
         os.makedirs(args.output, exist_ok=True)
-        write_atomic(
-            os.path.join(args.output, "check.json"),
-            json.dumps({"robot": robot.name, "hand": hand_map.hand, "task": args.task, "feasible": feasible, "pairs": rows}, indent=2)
-            + "\n",
-        )
+        write_atomic(os.path.join(args.output, "check.json"), json.dumps(summary, indent=2) + "\n")
         _contact_sheet(robot, rows, plans, os.path.join(args.output, "check.png"))
     if args.json:
-        emit_json({"robot": robot.name, "hand": hand_map.hand, "task": args.task, "feasible": feasible, "pairs": rows})
+        emit_json(summary)
         return 0
     print(
         table(
@@ -573,6 +570,16 @@ def run_check_map(args) -> int:
     return 0
 
 
+def _weight_grip(quality: dict) -> str:
+    """The grip of a grasp against the least that holds the object's weight at its contacts."""
+    needed = quality.get("weight_grip_n")
+    if not quality["contacts"]:
+        return "no grip"
+    if needed is None:
+        return f"a grip of {quality['grip_n']:.1f} N where no grip can hold its weight"
+    return f"a grip of {quality['grip_n']:.1f} N where its weight needs {needed:.1f} N"
+
+
 def _squeeze(robot, efforts: dict | None) -> str:
     """The largest hand effort, N (prismatic joint) or N m; "-" when none was simulated."""
     if not efforts:
@@ -585,11 +592,14 @@ def _physics_columns(plan) -> dict:
     """check-map's physics columns of a plan: lifted (m), grasp quality, or None when not simulated."""
     sim = plan.simulation if plan.feasible else None
     if sim is None:
-        return {"lifted_m": None, "contact_points": None, "epsilon": None}
+        return {"lifted_m": None, "contact_points": None, "epsilon": None, "grip_n": None, "weight_grip_n": None}
+    quality = sim.grasp_quality
     return {
         "lifted_m": sim.lifted_m,
-        "contact_points": sim.grasp_quality["contacts"],
-        "epsilon": sim.grasp_quality["epsilon"],
+        "contact_points": quality["contacts"],
+        "epsilon": quality["epsilon"],
+        "grip_n": quality["grip_n"],
+        "weight_grip_n": quality["weight_grip_n"],
     }
 
 

@@ -292,11 +292,14 @@ def refusal_kind(reason: str) -> str:
     """What a rejection's ``reason`` says keeps the pair from being planned: "too wide for the
     hand" (the grip's span and the hand's opening), "out of reach" (IK), "in the way" (the hand
     or the arm would overlap the table, the object or itself, on the way or at the grasp), "no
-    smooth path" (IK lost a straight motion, or a joint would jump), "not held in physics",
-    "fingers miss it" (closed to the map's command, they stop short of the object), "no grip"
-    (the object has none for the grasp type), else "other"."""
+    smooth path" (IK lost a straight motion, or a joint would jump), "cannot hold its weight"
+    (in physics, and the grasp's contacts could not hold the object's weight still at the grip
+    the hand made, whatever the dynamics: :func:`lfo.skill.simulate.weight_grip`), "not held in
+    physics" (any other failure there), "fingers miss it" (closed to the map's command, they stop
+    short of the object), "no grip" (the object has none for the grasp type), else "other"."""
     if reason.startswith("in physics"):
-        return "not held in physics"
+        statics = ("its weight needs a grip", "can hold its weight", "cannot carry its weight")
+        return "cannot hold its weight" if any(s in reason for s in statics) else "not held in physics"
     if "close without reaching the object" in reason:
         return "fingers miss it"
     if reason.startswith("object span"):

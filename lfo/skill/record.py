@@ -357,12 +357,16 @@ class RejectedCandidate(FileModel):
 
 
 class GraspQuality(FileModel):
-    """The grasp in physics once closed: contact points and links of the hand on the object, and
-    the Ferrari-Canny epsilon (0: the contacts cannot resist every wrench)."""
+    """The grasp in physics once closed: contact points and links of the hand on the object, the
+    Ferrari-Canny epsilon (0: the contacts cannot resist every wrench), the grip (the sum of the
+    contacts' normal forces, N) and the least grip with which those contacts could hold the
+    object's weight (N; None where none can; both absent in records written before they were kept)."""
 
     contacts: Count
     links: list[Name]
     epsilon: NonNegative
+    grip_n: NonNegative | None = None
+    weight_grip_n: NonNegative | None = None
 
 
 class PhysicsStep(FileModel):

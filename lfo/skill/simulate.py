@@ -121,7 +121,7 @@ class Simulation:
     unexpected_contacts: list[str]
     object_poses: list[pin.SE3]  # at the end of each step
     seconds_simulated: float
-    grasp_quality: dict = field(default_factory=lambda: {"contacts": 0, "links": [], "epsilon": 0.0})
+    grasp_quality: dict = field(default_factory=lambda: {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None})
     variants: list[dict] = field(default_factory=list)  # {name, success, reason} of each :data:`STRESS` run
 
     @property
@@ -570,7 +570,7 @@ class _Run:
         self.hand_index = physics.robot.hand_q
         self.penetration, self.unexpected, self.deepest = 0.0, set(), ""
         self.start = physics.scene.pose
-        self.quality: dict = {"contacts": 0, "links": [], "epsilon": 0.0}
+        self.quality: dict = {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None}
         self.pushes_up = False  # whether the contacts at the grasp can push the object up (:func:`can_push_up`)
         self.grasped = pin.SE3.Identity()  # the object in the tool frame once the hand has closed
         self.on_tick = None  # called after every servo tick (the frames' camera)
@@ -686,14 +686,14 @@ class _Run:
             swing = float(np.linalg.norm(tool.actInv(p.object_centre()) - self.grasped_centre))
             if rise < LIFT:
                 problem = f"the object rose {int(rise * 1e3)} mm, not {LIFT * 1e3:.0f}"  # 79.6 is not 80
-                if turned > TURNED:
-                    problem += f" (it turned {math.degrees(turned):.0f} deg in the hand)"
-                elif not self.pushes_up and self.quality["contacts"]:
-                    problem += " (the hand's contacts press on it from above: their friction cannot carry its weight)"
+                notes = [f"it turned {math.degrees(turned):.0f} deg in the hand"] if turned > TURNED else []
+                problem += _noted(notes + self._short_of_weight())
             elif turned > SWUNG and swing > DROP:
                 problem = f"the object swung {math.degrees(turned):.0f} deg in the hand, its centre of mass {swing * 1e3:.0f} mm"
+                problem += _noted(self._short_of_weight())
         if problem is None and drift > DROP:
             problem = f"the object slipped {drift * 1e3:.0f} mm in the hand" if p.hand_on_object() else "the object fell out of the hand"
+            problem += _noted(self._short_of_weight())
         if problem is None and kind in (Skill.BRING, Skill.PLACE):
             goal = step.destination + (LIFT_OFFSET if kind is Skill.BRING else 0.0)
             error = float(np.linalg.norm(p.object_pose().translation - goal))
@@ -701,6 +701,23 @@ class _Run:
             if error > CARRY:
                 problem = f"the object ended {error * 1e3:.0f} mm from the destination"
         return True, StepOutcome(kind.value, problem is None, checks, problem)
+
+    def _short_of_weight(self) -> list[str]:
+        """Why the contacts the hand made as it closed (the object still on its support) could
+        not hold the object's weight, whatever the simulator's dynamics (:func:`can_push_up`,
+        :func:`weight_grip`); [] when they could. (An object may still settle into a grasp that
+        holds as it rises: this is said only of a grasp that failed.)"""
+        quality = self.quality
+        if not quality["contacts"]:
+            return []
+        if not self.pushes_up:
+            return ["the hand's contacts press on it from above: their friction cannot carry its weight"]
+        needed, grip = quality["weight_grip_n"], quality["grip_n"]
+        if needed is None:
+            return ["no grip at the grasp's contacts can hold its weight and the turn it makes about them"]
+        if needed > grip:
+            return [f"at the grasp's contacts its weight needs a grip of at least {needed:.0f} N, the hand pressed with {grip:.0f} N"]
+        return []
 
     def _watch(self, seconds: float) -> None:
         """Step the physics ``seconds``, noting the deepest penetration and the unplanned contacts
@@ -782,7 +799,47 @@ def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
             epsilon = max(0.0, float(np.min(-offsets)))
         except QhullError:  # flat (all contacts in one plane): cannot resist every wrench
             epsilon = 0.0
-    return {"contacts": points, "links": sorted(links), "epsilon": round(epsilon, 4)}
+    grip, needed = weight_grip(physics, edges)
+    return {
+        "contacts": points,
+        "links": sorted(links),
+        "epsilon": round(epsilon, 4),
+        "grip_n": round(max(grip, 0.0), 2),
+        "weight_grip_n": None if needed is None else round(needed, 2),
+    }
+
+
+def weight_grip(physics: PhysicsScene, edges: int = 8) -> tuple[float, float | None]:
+    """(the grip: the sum of the normal forces the hand's contact links press the object with
+    now, N; the least such sum with which those contacts could hold the object's weight still,
+    N, or None when no grip there can). The second is a linear programme over the contacts as
+    point contacts (no torsional friction) with friction cones of :data:`FRICTION` linearised
+    with ``edges`` edges: their forces must balance the weight and its torque about the centre of
+    mass. A grip under it cannot hold the object whatever the simulator's dynamics."""
+    from scipy.optimize import linprog
+
+    mj, model, d = physics._mj, physics.model, physics.data
+    centre = d.xipos[physics.object_body]
+    wrench, force = [], np.zeros(6)
+    normal_share, grip = [], 0.0
+    for i in range(d.ncon):
+        contact = d.contact[i]
+        a, b = physics.owner[contact.geom1], physics.owner[contact.geom2]
+        if (b if a == OBJECT else a if b == OBJECT else None) not in physics.contact_links:
+            continue
+        mj.mj_contactForce(model, d, i, force)
+        grip += float(force[0])  # along the contact normal, in the contact frame
+        frame = contact.frame.reshape(3, 3)
+        normal = -frame[0] if a == OBJECT else frame[0]
+        for edge in _cone_edges(normal, frame[1], frame[2], edges):
+            wrench.append(np.concatenate([edge, np.cross(contact.pos - centre, edge)]))
+            normal_share.append(float(edge @ normal))
+    if not wrench:
+        return grip, None
+    weight = np.zeros(6)
+    weight[2] = float(model.body_subtreemass[physics.object_body]) * -float(model.opt.gravity[2])
+    result = linprog(np.asarray(normal_share), A_eq=np.asarray(wrench).T, b_eq=weight, bounds=(0, None), method="highs")
+    return grip, (float(result.fun) if result.status == 0 else None)
 
 
 def can_push_up(physics: PhysicsScene, edges: int = 8) -> bool:
@@ -796,6 +853,10 @@ def can_push_up(physics: PhysicsScene, edges: int = 8) -> bool:
         return False
     _, residual = nnls(np.asarray(forces).T, np.array([0.0, 0.0, 1.0]))
     return residual < 1e-6
+
+
+def _noted(notes: list[str]) -> str:
+    return f" ({'; '.join(notes)})" if notes else ""
 
 
 def _hand_change(positions: np.ndarray, hand: np.ndarray) -> int | None:

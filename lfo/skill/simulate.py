@@ -98,6 +98,7 @@ STRESS = (
     ),
 )
 MUJOCO_SOLREF, MUJOCO_SOLIMP = (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's defaults
+NO_GRASP = {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None}  # :func:`grasp_quality` of no contact
 
 
 @dataclass
@@ -121,7 +122,7 @@ class Simulation:
     unexpected_contacts: list[str]
     object_poses: list[pin.SE3]  # at the end of each step
     seconds_simulated: float
-    grasp_quality: dict = field(default_factory=lambda: {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None})
+    grasp_quality: dict = field(default_factory=lambda: dict(NO_GRASP))
     variants: list[dict] = field(default_factory=list)  # {name, success, reason} of each :data:`STRESS` run
 
     @property
@@ -570,7 +571,7 @@ class _Run:
         self.hand_index = physics.robot.hand_q
         self.penetration, self.unexpected, self.deepest = 0.0, set(), ""
         self.start = physics.scene.pose
-        self.quality: dict = {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None}
+        self.quality: dict = dict(NO_GRASP)
         self.pushes_up = False  # whether the contacts at the grasp can push the object up (:func:`can_push_up`)
         self.grasped = pin.SE3.Identity()  # the object in the tool frame once the hand has closed
         self.on_tick = None  # called after every servo tick (the frames' camera)
@@ -750,10 +751,10 @@ LIFT_OFFSET = np.array([0.0, 0.0, CLEAR])  # a brought object is held this far a
 
 
 def _hand_contacts(physics: PhysicsScene):
-    """(link, contact position, normal, two tangents) of each contact between the hand's
-    contact links and the object now; the normal is the way the hand pushes the object
-    (MuJoCo's contact normal points from geom1 to geom2)."""
-    d = physics.data
+    """(link, contact position, normal, two tangents, normal force in N) of each contact between
+    the hand's contact links and the object now; the normal is the way the hand pushes the
+    object (MuJoCo's contact normal points from geom1 to geom2)."""
+    d, force = physics.data, np.zeros(6)
     for i in range(d.ncon):
         contact = d.contact[i]
         a, b = physics.owner[contact.geom1], physics.owner[contact.geom2]
@@ -761,7 +762,8 @@ def _hand_contacts(physics: PhysicsScene):
         if link not in physics.contact_links:
             continue
         frame = contact.frame.reshape(3, 3)
-        yield link, contact.pos.copy(), (-frame[0] if a == OBJECT else frame[0]), frame[1], frame[2]
+        physics._mj.mj_contactForce(physics.model, d, i, force)  # in the contact frame: normal first
+        yield link, contact.pos.copy(), (-frame[0] if a == OBJECT else frame[0]), frame[1], frame[2], float(force[0])
 
 
 def _cone_edges(normal, t1, t2, edges: int) -> list[np.ndarray]:
@@ -786,7 +788,7 @@ def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
     centre = d.xipos[physics.object_body]
     radius = max(float(np.max(physics.model.geom_rbound[physics.model.geom_bodyid == physics.object_body])), 1e-3)
     points, links, wrenches = 0, set(), []
-    for link, position, normal, t1, t2 in _hand_contacts(physics):
+    for link, position, normal, t1, t2, _ in _hand_contacts(physics):
         points += 1
         links.add(link)
         for force in _cone_edges(normal, t1, t2, edges):
@@ -815,27 +817,20 @@ def weight_grip(physics: PhysicsScene, edges: int = 8) -> tuple[float, float | N
     N, or None when no grip there can). The second is a linear programme over the contacts as
     point contacts (no torsional friction) with friction cones of :data:`FRICTION` linearised
     with ``edges`` edges: their forces must balance the weight and its torque about the centre of
-    mass. A grip under it cannot hold the object whatever the simulator's dynamics."""
+    mass. A grip under it cannot hold the object at those contacts, whatever the dynamics (it may
+    still settle into others that hold)."""
     from scipy.optimize import linprog
 
-    mj, model, d = physics._mj, physics.model, physics.data
-    centre = d.xipos[physics.object_body]
-    wrench, force = [], np.zeros(6)
-    normal_share, grip = [], 0.0
-    for i in range(d.ncon):
-        contact = d.contact[i]
-        a, b = physics.owner[contact.geom1], physics.owner[contact.geom2]
-        if (b if a == OBJECT else a if b == OBJECT else None) not in physics.contact_links:
-            continue
-        mj.mj_contactForce(model, d, i, force)
-        grip += float(force[0])  # along the contact normal, in the contact frame
-        frame = contact.frame.reshape(3, 3)
-        normal = -frame[0] if a == OBJECT else frame[0]
-        for edge in _cone_edges(normal, frame[1], frame[2], edges):
-            wrench.append(np.concatenate([edge, np.cross(contact.pos - centre, edge)]))
+    centre = physics.data.xipos[physics.object_body]
+    wrench, normal_share, grip = [], [], 0.0
+    for _, position, normal, t1, t2, pressed in _hand_contacts(physics):
+        grip += pressed
+        for edge in _cone_edges(normal, t1, t2, edges):
+            wrench.append(np.concatenate([edge, np.cross(position - centre, edge)]))
             normal_share.append(float(edge @ normal))
     if not wrench:
         return grip, None
+    model = physics.model
     weight = np.zeros(6)
     weight[2] = float(model.body_subtreemass[physics.object_body]) * -float(model.opt.gravity[2])
     result = linprog(np.asarray(normal_share), A_eq=np.asarray(wrench).T, b_eq=weight, bounds=(0, None), method="highs")
@@ -848,7 +843,7 @@ def can_push_up(physics: PhysicsScene, edges: int = 8) -> bool:
     that press on the object's top."""
     from scipy.optimize import nnls
 
-    forces = [f for _, _, n, t1, t2 in _hand_contacts(physics) for f in _cone_edges(n, t1, t2, edges)]
+    forces = [f for _, _, n, t1, t2, *_ in _hand_contacts(physics) for f in _cone_edges(n, t1, t2, edges)]
     if not forces:
         return False
     _, residual = nnls(np.asarray(forces).T, np.array([0.0, 0.0, 1.0]))

@@ -628,6 +628,33 @@ def exclude_disabled_collisions(spec, pairs, prefix: str) -> None:
             spec.add_exclude(bodyname1=a, bodyname2=b)
 
 
+def mimic_joints(spec: RobotSpec) -> tuple[tuple[str, str, float, float], ...]:
+    """(joint, the joint it mimics, multiplier, offset) of every URDF ``<mimic>`` of the robot
+    and its hand: joint = multiplier * leader + offset (the Panda's second finger follows the
+    first, as the Franka Hand drives both from one motor)."""
+    urdfs = [spec.urdf] + ([spec.attach.urdf] if spec.attach is not None else [])
+    out = []
+    for urdf in urdfs:
+        for joint in ET.parse(urdf).getroot().iter("joint"):
+            mimic = joint.find("mimic")
+            if mimic is not None:
+                multiplier, offset = float(mimic.get("multiplier", 1.0)), float(mimic.get("offset", 0.0))
+                out.append((joint.get("name"), mimic.get("joint"), multiplier, offset))
+    return tuple(out)
+
+
+def couple_mimic_joints(spec, robot_spec_: RobotSpec, prefix: str, mujoco, solref=(0.004, 1.0)) -> None:
+    """Hold each mimic joint of ``robot_spec_`` to its leader in the MuJoCo ``spec`` (a joint
+    equality, stiffer than MuJoCo's default by ``solref``: time constant s, damping ratio): one
+    free motion where the URDF says one motor drives both."""
+    for follower, leader, multiplier, offset in mimic_joints(robot_spec_):
+        names = [name if spec.joint(name) is not None else prefix + name for name in (follower, leader)]
+        if all(spec.joint(name) is not None for name in names):
+            equality = spec.add_equality(type=mujoco.mjtEq.mjEQ_JOINT, name1=names[0], name2=names[1])
+            equality.data = [offset, multiplier] + [0.0] * 10
+            equality.solref = list(solref)
+
+
 def build_mujoco(spec: RobotSpec):
     """(MjModel, {pinocchio joint name: qpos address}, hand body prefix) of the robot, kinematics only."""
     arm, prefix = robot_spec(spec)

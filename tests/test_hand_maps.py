@@ -58,7 +58,7 @@ def test_gripper_aperture_follows_the_object_size():
     assert posture.closed(0.05) == {"panda_finger_joint1": 0.025, "panda_finger_joint2": 0.025}
     assert posture.closed(0.2)["panda_finger_joint1"] == 0.04  # clamped at the widest opening
     assert posture.efforts["panda_finger_joint1"] == 20.0
-    assert shipped_hand_map("panda_gripper").effort_scales == [1.0, 3.5, 0.25, 0.1]
+    assert shipped_hand_map("panda_gripper").effort_scales == [1.0, 3.5, 0.5, 0.25, 0.1]
     assert shipped_hand_map("allegro_right").effort_scales == [1.0]  # 0.7 N m is the hand's most
 
 
@@ -82,9 +82,9 @@ def test_approximations_are_declared():
         ("  tripod:", "  pinchy:", "entry 'pinchy': is not a known grasp type"),
         ("fingers: [thumb, index]", "fingers: [thumb, pinky]", "field 'fingers[1]'"),
         ("max_aperture: 0.08", "max_aperture: 8", "field 'frame.max_aperture'"),
-        ("effort_scales: [1.0, 3.5, 0.25, 0.1]", "effort_scales: [1.0, 0.0]", "field 'effort_scales[1]'"),
-        ("effort_scales: [1.0, 3.5, 0.25, 0.1]", "effort_scales: [1.0, 1.0]", "field 'effort_scales': lists a scale twice"),
-        ("effort_scales: [1.0, 3.5, 0.25, 0.1]", "effort_scales: []", "field 'effort_scales'"),
+        ("effort_scales: [1.0, 3.5, 0.5, 0.25, 0.1]", "effort_scales: [1.0, 0.0]", "field 'effort_scales[1]'"),
+        ("effort_scales: [1.0, 3.5, 0.5, 0.25, 0.1]", "effort_scales: [1.0, 1.0]", "field 'effort_scales': lists a scale twice"),
+        ("effort_scales: [1.0, 3.5, 0.5, 0.25, 0.1]", "effort_scales: []", "field 'effort_scales'"),
     ],
 )
 def test_bad_maps_name_file_entry_and_field(tmp_path, old, new, where):

@@ -30,7 +30,7 @@ from lfo.skill.simulate import (
 )
 from lfo.skill.teach import Teacher
 from lfo.skill.world import SkillWorld, object_primitives
-from robots.model import load_robot
+from robots.model import load_robot, mimic_joints
 
 from conftest import run_lfo
 
@@ -106,6 +106,25 @@ def test_a_heavy_pan_turning_out_of_the_jaws_is_refused_saying_so(teacher):
     needed, grip = map(float, re.search(r"its weight needs a grip of at least (\d+) N, the hand pressed with (\d+) N", reason).groups())
     assert needed > 200 and 36 <= grip <= 44, reason
     assert refusal_kind(reason) == "cannot hold its weight"
+
+
+def test_the_pandas_second_finger_follows_the_first_as_its_urdf_mimic_says():
+    """One motor drives both Franka fingers: aimed 2 cm apart, the jaws still move as one (each
+    servo alone would put them there), so two jaws pressing at their effort limit cannot drift
+    sideways together."""
+    robot = load_robot("panda")
+    assert mimic_joints(robot.spec) == (("panda_finger_joint2", "panda_finger_joint1", 1.0, 0.0),)
+    physics = PhysicsScene(robot, hand_map_for(robot), default_catalog()["apple"], default_scene(), {})
+    q = robot.home.copy()
+    physics.set_q(q)
+    first, second = robot.hand_q
+    q[first], q[second] = 0.01, 0.03
+    physics.aim(q)
+    physics.step(1.0)
+    now = np.zeros_like(q)
+    now[physics.q_of] = physics.data.qpos[physics.qpos_of]
+    # 20 mm apart uncoupled, 9 mm with MuJoCo's default equality softness against two 20 N servos
+    assert abs(now[first] - now[second]) < 0.002 and 0.012 < now[first] < 0.028, now[robot.hand_q]
 
 
 def test_a_level_pinch_needs_a_grip_of_its_weight_and_the_jaws_press_with_their_effort():
@@ -309,12 +328,12 @@ def test_a_carry_is_aimed_for_where_the_grasp_pushed_the_object(teacher, monkeyp
 
 
 def test_an_object_that_leaves_the_hand_is_said_to_have_fallen_out_not_slipped(teacher):
-    """The Panda's jaws tip the apple to pour it into the bowl and it drops out of them: the
+    """The Panda's jaws tip the peach to pour it into the bowl and it drops out of them: the
     reason says it fell out of the hand, not that it slipped metres in it."""
     from lfo.skill.scene import parse_scene
 
     scene = parse_scene({"pose": [0.5, 0.05, 0.0], "objects": [{"name": "bowl", "object": "metal_bowl", "pose": [0.35, 0.25, 0.0]}]}, "s")
-    record = teacher.teach(None, "Pour the apple into the bowl", "panda", scene, grasp_type="power_sphere").record
+    record = teacher.teach(None, "Pour the peach into the bowl", "panda", scene, grasp_type="power_sphere").record
     assert not record.feasible
     reasons = [c.reason for c in record.rejected_candidates if c.reason.startswith("in physics")]
     assert "in physics, ROTATE: the object fell out of the hand" in reasons, reasons

@@ -173,7 +173,14 @@ class PhysicsScene:
     """The MuJoCo model of a record's robot, table and object, ready to run."""
 
     def __init__(self, robot, hand_map, obj, scene, efforts: dict[str, float], variant: PhysicsVariant = NOMINAL):
-        from robots.model import exclude_disabled_collisions, joint_addresses, mujoco_body, qpos_indices, robot_spec
+        from robots.model import (
+            couple_mimic_joints,
+            exclude_disabled_collisions,
+            joint_addresses,
+            mujoco_body,
+            qpos_indices,
+            robot_spec,
+        )
 
         mujoco = import_mujoco()
         spec, prefix = robot_spec(robot.spec, geometry=True, inertia=True)
@@ -189,6 +196,7 @@ class PhysicsScene:
         for joint in spec.joints:
             joint.damping, joint.frictionloss, joint.armature = [0.5, 0.0, 0.0], 0.0, 0.01
         exclude_disabled_collisions(spec, robot.spec.disabled_collisions, prefix)
+        couple_mimic_joints(spec, robot.spec, prefix, mujoco)
         self._add_actuators(spec, robot, prefix, efforts, mujoco)
         self._add_table_and_object(spec, obj, scene, variant, mujoco)
         self.model = spec.compile()

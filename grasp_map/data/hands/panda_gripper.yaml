@@ -17,10 +17,10 @@ rest: {panda_finger_joint1: 0.04, panda_finger_joint2: 0.04}
 variation: 0.0
 # The squeeze the planner tries (times each grasp's 20 N per jaw) where the simulated grasp does
 # not hold: 70 N, the Franka Hand's continuous grasping force (its data sheet), for a heavy box
-# turning in the jaws; 5 N and 2 N for a thin, light handle that a firm squeeze pushes down
+# turning in the jaws; 10, 5 and 2 N for a thin, light handle that a firm squeeze pushes down
 # (check-map: the chip can's and the cracker box's sphere grasps hold at 70 N, the spoon's
-# pinches at 5 N, the fork's at 2 N).
-effort_scales: [1.0, 3.5, 0.25, 0.1]
+# pinches at 5 N, the fork's at 2 N; carried, the spoon at 10 N and the bowl's rim too).
+effort_scales: [1.0, 3.5, 0.5, 0.25, 0.1]
 grasps:
   large_diameter: &jaws
     contact: pads

@@ -19,6 +19,7 @@ import re
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -633,13 +634,16 @@ def mimic_joints(spec: RobotSpec) -> tuple[tuple[str, str, float, float], ...]:
     and its hand: joint = multiplier * leader + offset (the Panda's second finger follows the
     first, as the Franka Hand drives both from one motor)."""
     urdfs = [spec.urdf] + ([spec.attach.urdf] if spec.attach is not None else [])
+    return tuple(mimic for urdf in urdfs for mimic in _urdf_mimics(Path(urdf)))
+
+
+@lru_cache(maxsize=32)
+def _urdf_mimics(urdf: Path) -> tuple[tuple[str, str, float, float], ...]:
     out = []
-    for urdf in urdfs:
-        for joint in ET.parse(urdf).getroot().iter("joint"):
-            mimic = joint.find("mimic")
-            if mimic is not None:
-                multiplier, offset = float(mimic.get("multiplier", 1.0)), float(mimic.get("offset", 0.0))
-                out.append((joint.get("name"), mimic.get("joint"), multiplier, offset))
+    for joint in ET.parse(urdf).getroot().iter("joint"):
+        mimic = joint.find("mimic")
+        if mimic is not None:
+            out.append((joint.get("name"), mimic.get("joint"), float(mimic.get("multiplier", 1.0)), float(mimic.get("offset", 0.0))))
     return tuple(out)
 
 

@@ -423,6 +423,7 @@ def run_simulate(args) -> int:
         from lfo_base.gl import select_backend
 
         select_backend()  # before MuJoCo is imported: it reads MUJOCO_GL once
+    from lfo.skill.record import GraspQuality
     from lfo.skill.simulate import simulate_record
     from lfo_base.atomic import write_atomic
 
@@ -449,7 +450,8 @@ def run_simulate(args) -> int:
         quality = result.grasp_quality
         print(
             f"grasp: {quality['contacts']} contact points on {', '.join(quality['links']) or 'no link'}, "
-            f"epsilon {quality['epsilon']:.3f}, {_weight_grip(quality)}; deepest contact {result.max_penetration_m * 1e3:.1f} mm"
+            f"epsilon {quality['epsilon']:.3f}, {GraspQuality(**quality).grip_words() or 'no grip'}; "
+            f"deepest contact {result.max_penetration_m * 1e3:.1f} mm"
         )
         for variant in result.variants:
             print(f"under {variant['name']}: " + ("ok" if variant["success"] else f"FAILED ({variant['reason']})"))
@@ -568,16 +570,6 @@ def run_check_map(args) -> int:
     aimed = f" ({aimed} of them with the carry aimed for where the simulated grasp left the object)" if aimed else ""
     print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{task}{aimed}{refused}")
     return 0
-
-
-def _weight_grip(quality: dict) -> str:
-    """The grip of a grasp against the least that holds the object's weight at its contacts."""
-    needed = quality.get("weight_grip_n")
-    if not quality["contacts"]:
-        return "no grip"
-    if needed is None:
-        return f"a grip of {quality['grip_n']:.1f} N where no grip can hold its weight"
-    return f"a grip of {quality['grip_n']:.1f} N where its weight needs {needed:.1f} N"
 
 
 def _squeeze(robot, efforts: dict | None) -> str:

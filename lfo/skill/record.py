@@ -368,6 +368,14 @@ class GraspQuality(FileModel):
     grip_n: NonNegative | None = None
     weight_grip_n: NonNegative | None = None
 
+    def grip_words(self) -> str:
+        """The grip against the least that holds the weight there, for people ("" where unknown)."""
+        if self.grip_n is None or not self.contacts:
+            return ""
+        if self.weight_grip_n is None:
+            return f"a grip of {self.grip_n:.1f} N where no grip can hold its weight"
+        return f"a grip of {self.grip_n:.1f} N where its weight needs {self.weight_grip_n:.1f} N"
+
 
 class PhysicsStep(FileModel):
     skill: Skill

@@ -419,7 +419,7 @@ def _verified_line(verification, grasp) -> str:
         squeeze = f", flexing at up to {max(grasp.grasp_hand.efforts):g} N m a joint"
     quality = physics.grasp_quality
     variants = f"; held under the stress variants too ({'; '.join(v.name for v in physics.variants)})" if physics.variants else ""
-    weight = "" if quality.weight_grip_n is None else f", a grip of {quality.grip_n:.0f} N where its weight needs {quality.weight_grip_n:.1f}"
+    weight = f", {quality.grip_words()}" if quality.grip_words() else ""
     return (
         f"checked: collision-free{clearance}; executed in physics{lifted}{squeeze}, {quality.contacts} contact points, "
         f"epsilon {quality.epsilon:.3f}{weight}{variants}"

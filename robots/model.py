@@ -19,7 +19,6 @@ import re
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -627,36 +626,6 @@ def exclude_disabled_collisions(spec, pairs, prefix: str) -> None:
         a, b = mujoco_body(spec, first, prefix), mujoco_body(spec, second, prefix)
         if a and b:
             spec.add_exclude(bodyname1=a, bodyname2=b)
-
-
-def mimic_joints(spec: RobotSpec) -> tuple[tuple[str, str, float, float], ...]:
-    """(joint, the joint it mimics, multiplier, offset) of every URDF ``<mimic>`` of the robot
-    and its hand: joint = multiplier * leader + offset (the Panda's second finger follows the
-    first, as the Franka Hand drives both from one motor)."""
-    urdfs = [spec.urdf] + ([spec.attach.urdf] if spec.attach is not None else [])
-    return tuple(mimic for urdf in urdfs for mimic in _urdf_mimics(Path(urdf)))
-
-
-@lru_cache(maxsize=32)
-def _urdf_mimics(urdf: Path) -> tuple[tuple[str, str, float, float], ...]:
-    out = []
-    for joint in ET.parse(urdf).getroot().iter("joint"):
-        mimic = joint.find("mimic")
-        if mimic is not None:
-            out.append((joint.get("name"), mimic.get("joint"), float(mimic.get("multiplier", 1.0)), float(mimic.get("offset", 0.0))))
-    return tuple(out)
-
-
-def couple_mimic_joints(spec, robot_spec_: RobotSpec, prefix: str, mujoco, solref=(0.004, 1.0)) -> None:
-    """Hold each mimic joint of ``robot_spec_`` to its leader in the MuJoCo ``spec`` (a joint
-    equality, stiffer than MuJoCo's default by ``solref``: time constant s, damping ratio): one
-    free motion where the URDF says one motor drives both."""
-    for follower, leader, multiplier, offset in mimic_joints(robot_spec_):
-        names = [name if spec.joint(name) is not None else prefix + name for name in (follower, leader)]
-        if all(spec.joint(name) is not None for name in names):
-            equality = spec.add_equality(type=mujoco.mjtEq.mjEQ_JOINT, name1=names[0], name2=names[1])
-            equality.data = [offset, multiplier] + [0.0] * 10
-            equality.solref = list(solref)
 
 
 def build_mujoco(spec: RobotSpec):

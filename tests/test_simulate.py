@@ -30,7 +30,7 @@ from lfo.skill.simulate import (
 )
 from lfo.skill.teach import Teacher
 from lfo.skill.world import SkillWorld, object_primitives
-from robots.model import load_robot, mimic_joints
+from robots.model import load_robot
 
 from conftest import run_lfo
 
@@ -109,12 +109,12 @@ def test_a_heavy_pan_turning_out_of_the_jaws_is_refused_saying_so(teacher):
 
 
 def test_the_pandas_second_finger_follows_the_first_as_its_urdf_mimic_says():
-    """One motor drives both Franka fingers: aimed 2 cm apart, the jaws still move as one (each
-    servo alone would put them there), so two jaws pressing at their effort limit cannot drift
-    sideways together."""
+    """One motor drives both Franka fingers (the URDF's <mimic>, which MuJoCo's import makes a
+    joint equality): aimed 2 cm apart, the jaws still move as one, so two jaws pressing at their
+    effort limit cannot drift sideways together."""
     robot = load_robot("panda")
-    assert mimic_joints(robot.spec) == (("panda_finger_joint2", "panda_finger_joint1", 1.0, 0.0),)
     physics = PhysicsScene(robot, hand_map_for(robot), default_catalog()["apple"], default_scene(), {})
+    assert physics.model.neq == 1 and tuple(physics.model.eq_solref[0]) == (0.004, 1.0)
     q = robot.home.copy()
     physics.set_q(q)
     first, second = robot.hand_q
@@ -123,7 +123,7 @@ def test_the_pandas_second_finger_follows_the_first_as_its_urdf_mimic_says():
     physics.step(1.0)
     now = np.zeros_like(q)
     now[physics.q_of] = physics.data.qpos[physics.qpos_of]
-    # 20 mm apart uncoupled, 9 mm with MuJoCo's default equality softness against two 20 N servos
+    # 12 mm apart at MuJoCo's default equality softness (solref 0.02 s) against the two 20 N servos
     assert abs(now[first] - now[second]) < 0.002 and 0.012 < now[first] < 0.028, now[robot.hand_q]
 
 
@@ -167,13 +167,15 @@ def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
 
 @pytest.mark.parametrize(
     "what, grasp, squeeze",
-    [("chip can", "sphere_4_finger", 70.0), ("fork", "tripod", 2.0), ("spoon", "tripod", 5.0)],
+    [("hammer", "small_diameter", 70.0), ("fork", "tripod", 2.0), ("spoon", "tripod", 5.0)],
 )
-def test_a_firmer_or_a_gentler_squeeze_is_kept_where_the_grasps_own_does_not_hold(teacher, what, grasp, squeeze):
-    """At 20 N a jaw the chip can's top pinch turns out of the jaws and the light handles of the
-    fork and the spoon are pushed down (with soft contacts): the planner keeps the first of the
-    map's effort scales that holds, 70, 2 and 5 N, records it, and the record executes as planned.
-    The jaws press with their effort, however thin the handle (not with the servo's overshoot)."""
+def test_a_firmer_or_a_gentler_squeeze_is_kept_where_the_grasps_own_does_not_hold(what, grasp, squeeze):
+    """At 20 N a jaw the hammer swings out of the jaws that hold its handle, under its head's
+    weight, and the light handles of the fork and the spoon are pushed down (with soft
+    contacts): the planner keeps the first of the map's effort scales that holds, 70, 2 and 5 N,
+    records it, and the record executes as planned. The jaws press with their effort, however
+    thin the handle (not with the servo's overshoot)."""
+    teacher = Teacher(AffordanceDB.everyday())  # the hammer is an everyday object, not the paper's
     record = teacher.teach(None, f"Pick up the {what}", "panda", default_scene(), grasp_type=grasp).record
     assert record.feasible, [c.reason for c in record.rejected_candidates]
     grasp_step = record.skills[0]
@@ -275,7 +277,10 @@ def test_the_solver_settings_are_the_models_and_the_record_keeps_them(teacher):
         "friction": tuple(settings["friction"]),
         "object_solref": tuple(settings["object_solref"]),
         "object_solimp": tuple(settings["object_solimp"]),
+        "mimic_solref": tuple(settings["mimic_solref"]),
     }
+    assert settings["prismatic_fingers_press_with_effort"] and settings["mimic_solref"] == [0.004, 1.0]
+    assert nominal.neq == 1 and nominal.eq_type[0] == mujoco.mjtEq.mjEQ_JOINT
 
 
 def test_a_variant_resumed_before_the_first_touch_runs_as_one_from_home():

@@ -408,6 +408,11 @@ class PhysicsSolver(FileModel):
     object_solref: tuple[Positive, Positive]
     object_solimp: tuple[Number, Number, Number, Number, Number]
     servo_kp: dict[Name, Positive]
+    # since 2026-12-17 (absent before: false and none): a prismatic finger's servo aimed past
+    # the closed posture by its effort over its stiffness, so that it presses with its effort;
+    # a URDF mimic joint held to its leader by a joint equality of this solref
+    prismatic_fingers_press_with_effort: StrictBool = False
+    mimic_solref: tuple[Positive, Positive] | None = None
 
 
 class PhysicsCheck(FileModel):

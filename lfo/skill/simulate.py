@@ -98,6 +98,7 @@ STRESS = (
     ),
 )
 MUJOCO_SOLREF, MUJOCO_SOLIMP = (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's defaults
+MIMIC_SOLREF = (0.004, 1.0)  # s, damping ratio: a URDF mimic joint held to its leader (one motor drives both)
 NO_GRASP = {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None}  # :func:`grasp_quality` of no contact
 
 
@@ -166,6 +167,8 @@ def solver_settings() -> dict:
         "object_solref": list(SOLREF),
         "object_solimp": list(SOLIMP),
         "servo_kp": {"arm": ARM_KP, "hand": HAND_KP, "prismatic_finger": FINGER_KP},
+        "prismatic_fingers_press_with_effort": True,  # :func:`_squeezing`
+        "mimic_solref": list(MIMIC_SOLREF),
     }
 
 
@@ -173,14 +176,7 @@ class PhysicsScene:
     """The MuJoCo model of a record's robot, table and object, ready to run."""
 
     def __init__(self, robot, hand_map, obj, scene, efforts: dict[str, float], variant: PhysicsVariant = NOMINAL):
-        from robots.model import (
-            couple_mimic_joints,
-            exclude_disabled_collisions,
-            joint_addresses,
-            mujoco_body,
-            qpos_indices,
-            robot_spec,
-        )
+        from robots.model import exclude_disabled_collisions, joint_addresses, mujoco_body, qpos_indices, robot_spec
 
         mujoco = import_mujoco()
         spec, prefix = robot_spec(robot.spec, geometry=True, inertia=True)
@@ -196,7 +192,8 @@ class PhysicsScene:
         for joint in spec.joints:
             joint.damping, joint.frictionloss, joint.armature = [0.5, 0.0, 0.0], 0.0, 0.01
         exclude_disabled_collisions(spec, robot.spec.disabled_collisions, prefix)
-        couple_mimic_joints(spec, robot.spec, prefix, mujoco)
+        for equality in spec.equalities:  # MuJoCo's URDF import makes each <mimic> one, at its default softness
+            equality.solref = list(MIMIC_SOLREF)
         self._add_actuators(spec, robot, prefix, efforts, mujoco)
         self._add_table_and_object(spec, obj, scene, variant, mujoco)
         self.model = spec.compile()

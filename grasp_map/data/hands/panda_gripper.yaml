@@ -18,8 +18,8 @@ variation: 0.0
 # The squeeze the planner tries (times each grasp's 20 N per jaw) where the simulated grasp does
 # not hold: 70 N, the Franka Hand's continuous grasping force (its data sheet), for a heavy box
 # turning in the jaws; 10, 5 and 2 N for a thin, light handle that a firm squeeze pushes down
-# (check-map: the chip can's and the cracker box's sphere grasps hold at 70 N, the spoon's
-# pinches at 5 N, the fork's at 2 N; carried, the spoon at 10 N and the bowl's rim too).
+# (check-map: the bleach bottle's sphere grasp and the household hammer hold at 70 N, the
+# spoon's pinches at 5 N, the fork's at 2 N; carried, the spoon at 10 N).
 effort_scales: [1.0, 3.5, 0.5, 0.25, 0.1]
 grasps:
   large_diameter: &jaws

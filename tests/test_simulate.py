@@ -190,7 +190,7 @@ def test_a_firmer_or_a_gentler_squeeze_is_kept_where_the_grasps_own_does_not_hol
 
 def test_flat_things_on_the_table_a_sponge_lifted_across_its_width_a_spatula_refused_by_its_handle(teacher):
     """The jaws on the spatula's round handle, 45 mm from its centre of mass, cannot carry it up:
-    with point contacts it pivots about the line between the pads and slides 23 mm down them."""
+    with point contacts it pivots about the line between the pads and slides 13 mm down them."""
     spatula = teacher.teach(None, "Pick up the spatula", "panda", default_scene(), grasp_type="prismatic_4_finger").record
     assert not spatula.feasible
     reasons = [c.reason for c in spatula.rejected_candidates]

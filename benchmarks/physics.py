@@ -228,7 +228,7 @@ def carries(robot_name: str) -> None:
             if not plan.feasible:
                 continue
             done[task] += 1
-            aimed[task] += any(f.startswith("carry aimed") for f in plan.flags)
+            aimed[task] += plan.carry_aimed_m is not None
             errors[task].append(plan.simulation.destination_error_m)
     print(f"\n{robot_name}: the {lifted} pairs lifted in the default scene, carried to the default spot")
     print(f"{'task':6s} {'succeed':>7s} {'of them aimed where the grasp left the object':>48s} {'median miss mm':>14s}")

@@ -88,21 +88,19 @@ class SkillWorld:
         puts the palm on it) by up to :data:`TOUCH`; nothing else may touch it."""
         self.world.move(OBJECT, self.scene.pose)
         clearance = self.world.check(q)
-        kept = tuple(
-            c
-            for c in clearance.contacts
-            if not (OBJECT in (c.first, c.second) and {c.first, c.second} - {OBJECT} <= set(self.contact_links))
-            or c.distance < -TOUCH
-        )
+        kept = tuple(c for c in clearance.contacts if not self._hand_on_object(c) or c.distance < -TOUCH)
         return Clearance(min([self.world.margin, *(c.distance for c in kept)]), kept)
 
     def reach(self, q: np.ndarray) -> float:
         """How near (m) the hand's contact links come to the object resting where the scene put
         it (the collision margin, 2 cm, where none comes that near)."""
         self.world.move(OBJECT, self.scene.pose)
-        links = set(self.contact_links)
-        near = [c.distance for c in self.world.check(q).contacts if {c.first, c.second} - {OBJECT} <= links and OBJECT in (c.first, c.second)]
+        near = [c.distance for c in self.world.check(q).contacts if self._hand_on_object(c)]
         return min(near, default=self.world.margin)
+
+    def _hand_on_object(self, contact) -> bool:
+        """Whether ``contact`` (a :class:`robots.collision.Contact`) pairs one of the hand's contact links with the object."""
+        return OBJECT in (contact.first, contact.second) and {contact.first, contact.second} - {OBJECT} <= set(self.contact_links)
 
     def holding(self, q: np.ndarray, grip: pin.SE3) -> Clearance:
         """The hand holds the object (``grip``: the object frame in the tool frame)."""

@@ -786,18 +786,14 @@ def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
     links make with the object, which links, and the Ferrari-Canny epsilon, the radius of the
     largest wrench ball inside the convex hull of the contact wrenches (unit normal forces,
     friction cones of :data:`FRICTION` linearised with ``edges`` edges, torques over the
-    object's radius); 0 when the contacts cannot resist every wrench."""
+    object's radius); 0 when the contacts cannot resist every wrench; and the grip against the
+    least that holds the object's weight there (:func:`weight_grip`)."""
     from scipy.spatial import ConvexHull, QhullError
 
-    d = physics.data
-    centre = d.xipos[physics.object_body]
+    centre = physics.data.xipos[physics.object_body]
     radius = max(float(np.max(physics.model.geom_rbound[physics.model.geom_bodyid == physics.object_body])), 1e-3)
-    points, links, wrenches = 0, set(), []
-    for link, position, normal, t1, t2, _ in _hand_contacts(physics):
-        points += 1
-        links.add(link)
-        for force in _cone_edges(normal, t1, t2, edges):
-            wrenches.append(np.concatenate([force, np.cross(position - centre, force) / radius]))
+    cones = [(link, position, normal, _cone_edges(normal, t1, t2, edges), pressed) for link, position, normal, t1, t2, pressed in _hand_contacts(physics)]
+    wrenches = [np.concatenate([force, np.cross(position - centre, force) / radius]) for _, position, _, cone, _ in cones for force in cone]
     epsilon = 0.0
     if len(wrenches) > 6:
         try:
@@ -806,31 +802,33 @@ def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
             epsilon = max(0.0, float(np.min(-offsets)))
         except QhullError:  # flat (all contacts in one plane): cannot resist every wrench
             epsilon = 0.0
-    grip, needed = weight_grip(physics, edges)
+    grip, needed = weight_grip(physics, cones)
     return {
-        "contacts": points,
-        "links": sorted(links),
+        "contacts": len(cones),
+        "links": sorted({link for link, *_ in cones}),
         "epsilon": round(epsilon, 4),
         "grip_n": round(max(grip, 0.0), 2),
         "weight_grip_n": None if needed is None else round(needed, 2),
     }
 
 
-def weight_grip(physics: PhysicsScene, edges: int = 8) -> tuple[float, float | None]:
+def weight_grip(physics: PhysicsScene, cones) -> tuple[float, float | None]:
     """(the grip: the sum of the normal forces the hand's contact links press the object with
     now, N; the least such sum with which those contacts could hold the object's weight still,
-    N, or None when no grip there can). The second is a linear programme over the contacts as
-    point contacts (no torsional friction) with friction cones of :data:`FRICTION` linearised
-    with ``edges`` edges: their forces must balance the weight and its torque about the centre of
-    mass. A grip under it cannot hold the object at those contacts, whatever the dynamics (it may
-    still settle into others that hold)."""
+    N, or None when no grip there can). ``cones``: (link, position, normal, friction cone edges
+    (:func:`_cone_edges`), normal force) of each hand contact on the object, as
+    :func:`grasp_quality` gathers them. The second is a linear programme over the contacts as
+    point contacts (no torsional friction) within their linearised friction cones: their forces
+    must balance the weight and its torque about the centre of mass. A grip under it cannot hold
+    the object at those contacts, whatever the dynamics (it may still settle into others that
+    hold)."""
     from scipy.optimize import linprog
 
     centre = physics.data.xipos[physics.object_body]
     wrench, normal_share, grip = [], [], 0.0
-    for _, position, normal, t1, t2, pressed in _hand_contacts(physics):
+    for _, position, normal, cone, pressed in cones:
         grip += pressed
-        for edge in _cone_edges(normal, t1, t2, edges):
+        for edge in cone:
             wrench.append(np.concatenate([edge, np.cross(position - centre, edge)]))
             normal_share.append(float(edge @ normal))
     if not wrench:

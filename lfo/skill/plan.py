@@ -297,9 +297,10 @@ def refusal_kind(reason: str) -> str:
     the hand made, whatever the dynamics: :func:`lfo.skill.simulate.weight_grip`), "not held in
     physics" (any other failure there), "fingers miss it" (closed to the map's command, they stop
     short of the object), "no grip" (the object has none for the grasp type), else "other"."""
+    from lfo.skill.simulate import WEIGHT_NOTES
+
     if reason.startswith("in physics"):
-        statics = ("its weight needs a grip", "can hold its weight", "cannot carry its weight")
-        return "cannot hold its weight" if any(s in reason for s in statics) else "not held in physics"
+        return "cannot hold its weight" if any(note in reason for note in WEIGHT_NOTES) else "not held in physics"
     if "close without reaching the object" in reason:
         return "fingers miss it"
     if reason.startswith("object span"):

@@ -99,6 +99,11 @@ STRESS = (
 )
 MUJOCO_SOLREF, MUJOCO_SOLIMP = (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's defaults
 MIMIC_SOLREF = (0.004, 1.0)  # s, damping ratio: a URDF mimic joint held to its leader (one motor drives both)
+# why the contacts at a grasp that failed could not have held the object (:meth:`_Run._short_of_weight`)
+PRESSED_FROM_ABOVE = "the hand's contacts press on it from above: their friction cannot carry its weight"
+NO_GRIP_HOLDS = "no grip at the grasp's contacts can hold its weight and the turn it makes about them"
+GRIP_SHORT = "at the grasp's contacts its weight needs a grip of at least"
+WEIGHT_NOTES = (PRESSED_FROM_ABOVE, NO_GRIP_HOLDS, GRIP_SHORT)
 NO_GRASP = {"contacts": 0, "links": [], "epsilon": 0.0, "grip_n": 0.0, "weight_grip_n": None}  # :func:`grasp_quality` of no contact
 
 
@@ -717,12 +722,12 @@ class _Run:
         if not quality["contacts"]:
             return []
         if not self.pushes_up:
-            return ["the hand's contacts press on it from above: their friction cannot carry its weight"]
+            return [PRESSED_FROM_ABOVE]
         needed, grip = quality["weight_grip_n"], quality["grip_n"]
         if needed is None:
-            return ["no grip at the grasp's contacts can hold its weight and the turn it makes about them"]
+            return [NO_GRIP_HOLDS]
         if needed > grip:
-            return [f"at the grasp's contacts its weight needs a grip of at least {needed:.0f} N, the hand pressed with {grip:.0f} N"]
+            return [f"{GRIP_SHORT} {needed:.0f} N, the hand pressed with {grip:.0f} N"]
         return []
 
     def _watch(self, seconds: float) -> None:

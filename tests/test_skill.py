@@ -13,10 +13,12 @@ from PIL import Image
 from grasp_map.catalog import default_catalog
 from grasp_map.hand_map import hand_map_for
 from lfo.affordance import AffordanceDB
+from lfo.skill.paths import joints_between
 from lfo.skill.plan import plan_skill
 from lfo.skill.record import Skill, load_record, save_record
 from lfo.skill.scene import default_scene, load_scene, scene_from_pose
 from lfo.skill.teach import Teacher
+from lfo.skill.world import SkillWorld
 from lfo_base.errors import InputError, ValidationError
 from lfo_base.poses import pose_numbers, rotation_distance
 from robots.model import load_robot
@@ -484,6 +486,33 @@ def test_a_pinch_whose_open_hand_is_in_the_table_at_the_grasp_is_refused_without
     for entry in plan.rejected:
         depth = float(re.search(r"reaches ([\d.]+) mm into the table", entry["reason"]).group(1))
         assert depth > 20.0 and "table" in entry["links"] and entry["q"] is not None
+
+
+@pytest.mark.parametrize("robot_name", ["panda", "ur5_allegro"])
+def test_the_joint_space_lines_between_the_waypoints_are_clear_and_the_hand_closes_in_place(robot_name):
+    """A controller may interpolate a record's waypoints in joint space instead of following its
+    trajectory. The GRASP step therefore ends its approach at the grasp pose with the hand still
+    open and closes the hand there, and every line between consecutive waypoints is clear (the
+    contact links may touch the object by 2 mm at the grasp, as the planner allows). When the
+    closed posture ended the approach, the Allegro's thumb swept 9.8 mm into the chip can on
+    that line, and 16 of the Panda's 43 feasible plans had a finger in the object (at most 4.1 mm)."""
+    robot = load_robot(robot_name)
+    hand_map = hand_map_for(robot)
+    can, scene = default_catalog()["chip_can"], default_scene()
+    plan = plan_skill(robot, hand_map, can, scene, "large_diameter", "pick", physics=False)
+    assert plan.feasible, plan.rejected[:1]
+    grasp, lift = plan.steps[0], plan.steps[1]
+    assert [(w.name, w.hand) for w in grasp.waypoints] == [("pre-grasp", "open"), ("approach", "open"), ("grasp", "closed")]
+    approach, closed = grasp.waypoints[1].q, grasp.waypoints[2].q
+    arm = np.setdiff1d(np.arange(len(closed)), robot.hand_q)
+    np.testing.assert_array_equal(approach[arm], closed[arm])
+    assert np.abs(approach[robot.hand_q] - closed[robot.hand_q]).max() > 1e-3  # the fingers close onto the can
+    world = SkillWorld(robot, hand_map, can, scene)
+    ends = [w.q for w in grasp.waypoints]
+    for start, end in zip(ends, ends[1:], strict=False):
+        assert min(world.touching(q).distance for q in joints_between(start, end)) >= 0
+    grip = robot.fk(closed).actInv(scene.pose)
+    assert min(world.holding(q, grip).distance for q in joints_between(closed, lift.waypoints[-1].q)) >= 0
 
 
 def test_a_wrap_of_a_lying_object_whose_open_hand_is_in_the_table_is_refused_by_its_depth():

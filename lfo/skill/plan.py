@@ -33,6 +33,7 @@ RAISE = (0.005, 0.01, 0.015, 0.02, 0.025, 0.03)  # m: how far a side wrap may sl
 TOP_MARGIN = 0.005  # m: a raised wrap keeps the palm centre this far below the object's top
 PROBE_RESTARTS = 4  # IK restarts for a look at the open hand at a grasp pose (unreached: no pruning)
 PHYSICS_TRIES = 4  # candidates simulated at most before a plan gives up
+GRASPING = ("approach", "grasp")  # the GRASP step's waypoints after the pre-grasp: a pinch backed off or a wrap raised is tried when one fails
 MISSED = 0.005  # m: a hand closed to its command whose contact links all stay further from the object misses it
 STAGES = ("in physics", "closing the hand", "opening the hand", "moving to")  # a rejection's stage: the first got furthest
 RETREAT = 0.10  # m, along the depart direction
@@ -279,7 +280,7 @@ def plan_skill(
             if failure is None:
                 plan.feasible, plan.candidate, plan.steps, plan.hand_closed = True, trial, steps, hand_closed
                 return plan
-            if where != "grasp":
+            if where not in GRASPING:
                 break
         plan.rejected.append(_rejection(candidate.rank, trial.label, failure))
         if simulated >= PHYSICS_TRIES:
@@ -497,7 +498,13 @@ def _carried_from(goals, candidate: GraspCandidate, destination, base, position:
 
 
 def _grasp_step(candidate: GraspCandidate) -> PlannedStep:
-    waypoints = [Waypoint("pre-grasp", candidate.pregrasp, "open"), Waypoint("grasp", candidate.pose, "closed")]
+    # the approach ends at the grasp pose with the hand still open and the hand closes there, so
+    # that a controller interpolating the waypoints in joint space does not close it on the way in
+    waypoints = [
+        Waypoint("pre-grasp", candidate.pregrasp, "open"),
+        Waypoint("approach", candidate.pose, "open"),
+        Waypoint("grasp", candidate.pose, "closed"),
+    ]
     return PlannedStep(Skill.GRASP, {"approach_direction": candidate.approach.tolist(), "standoff_m": STANDOFF}, waypoints)
 
 
@@ -530,6 +537,16 @@ def _phase(world: SkillWorld, grip, placed):
     if grip is not None:
         return partial(world.holding, grip=grip)
     return world.free
+
+
+def _joint_line(start: np.ndarray, end: np.ndarray, check) -> Stop | None:
+    """Where the straight joint-space line between two consecutive waypoints first fails ``check``
+    (None when it is clear): the path a controller that interpolates the record's waypoints takes
+    instead of the planned Cartesian one. On the approach the check is the grasp pose's (the
+    contact links may touch the object by up to :data:`lfo.skill.world.TOUCH`): the line strays
+    from the straight approach by a millimetre or so."""
+    stop = path_clearance(joints_between(start, end), check)[1]
+    return None if stop is None else Stop(f"on the joint-space line, {stop.message}", stop.q, stop.links)
 
 
 def _closed(robot, grasp) -> dict[str, float]:
@@ -573,18 +590,23 @@ def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand
         return Stop(f"pre-grasp collides: the move from home, {moving.message}", moving.q, moving.links), first.name
     steps[0].path = joints_between(home, result.q)
     closest = path_clearance(steps[0].path, world.free)[0]
-    q, pose, grip, placed = result.q, first.pose, None, None
+    q, pose, grip, placed, ik = result.q, first.pose, None, None, result
     for step in steps:
         for wp in step.waypoints[1 if step is steps[0] else 0 :]:
             check = _phase(world, grip, placed)
-            at_grasp = world.touching if wp.hand == "closed" and grip is None else None
-            reached, stop, nearest = follow(robot, q, poses_between(pose, wp.pose), check, last_check=at_grasp, backend=backend)
-            step.path += [r.q for r in reached]
-            closest = min(closest, nearest)
-            if stop is not None:
-                return Stop(f"moving to {wp.name!r}, {stop.message}", stop.q, stop.links), wp.name
-            q, pose, wp.ik = reached[-1].q, wp.pose, reached[-1]
-            if wp.hand == "closed" and grip is None:  # close on the object: from now on it rides with the hand
+            at_grasp = world.touching if step.skill is Skill.GRASP else None
+            closing = step.skill is Skill.GRASP and wp.hand == "closed"  # in place, where the approach ended
+            if not closing:
+                reached, stop, nearest = follow(robot, q, poses_between(pose, wp.pose), check, last_check=at_grasp, backend=backend)
+                step.path += [r.q for r in reached]
+                closest = min(closest, nearest)
+                if stop is None:
+                    stop = _joint_line(q, reached[-1].q, at_grasp or check)
+                if stop is not None:
+                    return Stop(f"moving to {wp.name!r}, {stop.message}", stop.q, stop.links), wp.name
+                q, pose, ik = reached[-1].q, wp.pose, reached[-1]
+            wp.ik = ik
+            if closing:  # close on the object: from now on it rides with the hand
                 q = world.close(q, hand_closed)
                 reach = world.reach(q)
                 if reach > MISSED:  # physics would say the hand closed without touching the object

@@ -19,6 +19,7 @@ from lfo.skill.simulate import (
     MUJOCO_SOLREF,
     NOMINAL,
     SOLREF,
+    SOLVER_DEFAULTS,
     STRESS,
     Motion,
     PhysicsScene,
@@ -223,7 +224,23 @@ def test_the_allegro_hand_pinches_a_banana_off_the_table_fingertips_opposed_to_t
     assert {"link_15.0_tip", "link_3.0_tip"} <= set(physics.grasp_quality.links) and physics.grasp_quality.epsilon > 0
     pick = next(s for s in physics.steps if s.skill is Skill.PICK)
     assert pick.checks["lifted_m"] >= LIFT
-    assert [(v.name, v.success) for v in physics.variants] == [(v.name, True) for v in STRESS]
+    required = [(v.name, v.success) for v in physics.variants if v.required]
+    assert required == [(v.name, True) for v in STRESS]
+
+
+def test_a_feasible_plan_says_whether_it_also_holds_with_mujocos_defaults_without_requiring_it(teacher):
+    """After the required variants the execution runs once more, through the lift, with MuJoCo's
+    defaults throughout (pyramidal friction cones at impratio 1, soft point contacts, the stand-in
+    at 500 kg/m^3). The Panda's jaws on the chip can's top lift it 8 cm there too. The Allegro's
+    pinch of the banana stays on the table, its friction creeping. Both plans are feasible."""
+    can = teacher.teach(None, "Pick up the chip can", "panda", default_scene(), grasp_type="sphere_4_finger").record
+    banana = teacher.teach(None, "Pick up the banana", "ur5_allegro", default_scene(), grasp_type="tripod").record
+    for record, holds in ((can, True), (banana, False)):
+        assert record.feasible
+        last = record.verification.physics.variants[-1]
+        assert (last.name, last.required, last.success) == (SOLVER_DEFAULTS.name, False, holds), last
+        assert (last.lifted_m >= LIFT) == holds, last.lifted_m
+        assert [v.name for v in record.verification.physics.variants[:-1]] == [v.name for v in STRESS]
 
 
 def test_a_grasp_that_holds_only_in_the_nominal_physics_is_refused_naming_the_variant(teacher):

@@ -454,7 +454,8 @@ def run_simulate(args) -> int:
             f"deepest contact {result.max_penetration_m * 1e3:.1f} mm"
         )
         for variant in result.variants:
-            print(f"under {variant['name']}: " + ("ok" if variant["success"] else f"FAILED ({variant['reason']})"))
+            required = "" if variant.get("required", True) else " (not required)"
+            print(f"under {variant['name']}{required}: " + ("ok" if variant["success"] else f"FAILED ({variant['reason']})"))
         solver = data["solver"]
         print(
             f"solver: {solver['engine']}, {solver['integrator']}, {solver['timestep_s'] * 1e3:g} ms steps, "
@@ -489,6 +490,7 @@ def run_check_map(args) -> int:
     from lfo.affordance import resolve_db
     from lfo.skill.plan import furthest_reason, plan_skill, refusal_kind
     from lfo.skill.scene import default_scene
+    from lfo.skill.simulate import LIFT
     from lfo_base.errors import NotFoundError
     from robots.model import load_robot
 
@@ -555,12 +557,13 @@ def run_check_map(args) -> int:
                     f"{r['lifted_m']:.3f}" if r["lifted_m"] is not None else "-",
                     f"{r['epsilon']:.3f}" if r["epsilon"] is not None else "-",
                     _squeeze(robot, r["hand_efforts"]),
+                    _with_defaults(r),
                     r["reason"] or "",
                 )
                 for r in rows
             ),
             ("object", "grasp type", "feasible", "grip", "aperture margin m", "clearance mm", "lifted m", "epsilon", "squeeze",
-             "reason"),
+             "MuJoCo defaults: lifted m", "reason"),
         )
     )
     kinds = Counter(r["refused_for"] for r in rows if r["refused_for"])
@@ -568,8 +571,19 @@ def run_check_map(args) -> int:
     task = "" if args.task == "pick" else f" for a {args.task}"
     aimed = sum(r["carry_aimed_m"] is not None for r in rows)
     aimed = f" ({aimed} of them with the carry aimed for where the simulated grasp left the object)" if aimed else ""
-    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{task}{aimed}{refused}")
+    run = [r for r in rows if r["holds_with_mujoco_defaults"] is not None]
+    held = sum(r["holds_with_mujoco_defaults"] for r in run)
+    up = sum((r["lifted_with_mujoco_defaults_m"] or 0.0) >= LIFT for r in run)
+    robust = f"; with MuJoCo's default solver and contacts (not required) {held} of them pass, {up} end {LIFT * 100:.0f} cm up" if run else ""
+    print(f"{robot.name} with {hand_map.hand}: {feasible} of {len(rows)} (object, grasp type) pairs feasible{task}{aimed}{refused}{robust}")
     return 0
+
+
+def _with_defaults(row: dict) -> str:
+    """check-map's cell for the run with MuJoCo's defaults: how far it lifted the object, starred where the check failed."""
+    if row["holds_with_mujoco_defaults"] is None:
+        return "-"
+    return f"{row['lifted_with_mujoco_defaults_m'] or 0.0:.3f}" + ("" if row["holds_with_mujoco_defaults"] else "*")
 
 
 def _squeeze(robot, efforts: dict | None) -> str:
@@ -584,15 +598,24 @@ def _physics_columns(plan) -> dict:
     """check-map's physics columns of a plan: lifted (m), grasp quality, or None when not simulated."""
     sim = plan.simulation if plan.feasible else None
     if sim is None:
-        return {"lifted_m": None, "contact_points": None, "epsilon": None, "grip_n": None, "weight_grip_n": None}
+        return dict.fromkeys(_PHYSICS_COLUMNS)
     quality = sim.grasp_quality
+    # not required of a feasible plan: the run with MuJoCo's defaults (lfo.skill.simulate.SOLVER_DEFAULTS)
+    defaults = next((v for v in sim.variants if not v.get("required", True)), {})
     return {
         "lifted_m": sim.lifted_m,
         "contact_points": quality["contacts"],
         "epsilon": quality["epsilon"],
         "grip_n": quality["grip_n"],
         "weight_grip_n": quality["weight_grip_n"],
+        "holds_with_mujoco_defaults": defaults.get("success"),
+        "lifted_with_mujoco_defaults_m": defaults.get("lifted_m"),
     }
+
+
+_PHYSICS_COLUMNS = (
+    "lifted_m", "contact_points", "epsilon", "grip_n", "weight_grip_n", "holds_with_mujoco_defaults", "lifted_with_mujoco_defaults_m"
+)
 
 
 def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) -> None:

@@ -385,11 +385,15 @@ class PhysicsStep(FileModel):
 
 
 class PhysicsVariantOutcome(FileModel):
-    """The execution under one of the physics model's stress variants (:data:`lfo.skill.simulate.STRESS`)."""
+    """The execution under one of the physics model's stress variants (:data:`lfo.skill.simulate.STRESS`),
+    or, ``required`` false, under MuJoCo's defaults throughout (:data:`lfo.skill.simulate.SOLVER_DEFAULTS`,
+    with how far the lift raised the object, m; absent in records written before 2026-12-17)."""
 
     name: StrictStr
     success: StrictBool
     reason: StrictStr | None = None
+    required: StrictBool = True
+    lifted_m: Number | None = None
 
 
 class PhysicsSolver(FileModel):

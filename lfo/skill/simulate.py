@@ -17,7 +17,8 @@ PLACE), let go (RELEASE); throughout, the deepest penetration and contacts nobod
 The physics is a model, and another checker's differs: :func:`verify_motions` runs the
 nominal model, then each of :data:`STRESS` (point contacts, without the soft finger's torsional
 friction; MuJoCo's default soft point contacts with the stand-in at 500 kg/m^3 instead of its
-catalog mass, through the lift), and an execution succeeds only when it succeeds under all.
+catalog mass, through the lift), and an execution succeeds only when it succeeds under all;
+then, without deciding anything, :data:`SOLVER_DEFAULTS` (MuJoCo's defaults throughout).
 """
 
 from __future__ import annotations
@@ -97,6 +98,11 @@ STRESS = (
         through_lift=True,
     ),
 )
+# Not required: MuJoCo's defaults throughout (pyramidal friction cones at impratio 1, soft point
+# contacts) with the stand-in at 500 kg/m^3, through the lift, as an outside check that keeps
+# every default may run it. Friction there creeps whatever the grip (benchmarks/physics.py
+# --solvers), so the planner does not ask for it; the record says whether the grasp held anyway.
+SOLVER_DEFAULTS = replace(STRESS[1], name="MuJoCo's default solver and contacts, the stand-in at 500 kg/m^3", cone="pyramidal", impratio=1.0)
 MUJOCO_SOLREF, MUJOCO_SOLIMP = (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's defaults
 MIMIC_SOLREF = (0.004, 1.0)  # s, damping ratio: a URDF mimic joint held to its leader (one motor drives both)
 # why the contacts at a grasp that failed could not have held the object (:meth:`_Run._short_of_weight`)
@@ -129,7 +135,9 @@ class Simulation:
     object_poses: list[pin.SE3]  # at the end of each step
     seconds_simulated: float
     grasp_quality: dict = field(default_factory=lambda: dict(NO_GRASP))
-    variants: list[dict] = field(default_factory=list)  # {name, success, reason} of each :data:`STRESS` run
+    # {name, success, reason} of each :data:`STRESS` run, then (not required: ``required`` false,
+    # with ``lifted_m``) the :data:`SOLVER_DEFAULTS` run once they all succeed
+    variants: list[dict] = field(default_factory=list)
 
     @property
     def lifted_m(self) -> float | None:
@@ -353,7 +361,8 @@ def verify_motions(
 ) -> Simulation:
     """Execute ``motions`` as :func:`simulate_motions` does, then, if that succeeds, under each
     of :data:`STRESS`: the nominal run's outcome, its ``variants`` filled in, and a failure
-    (``success`` false, the reason naming the variant) when any of them fails.
+    (``success`` false, the reason naming the variant) when any of them fails. When none does,
+    the outcome under :data:`SOLVER_DEFAULTS` is added to ``variants``, not required.
 
     The variants start where the nominal run was :data:`RESUME_MARGIN` s before the robot
     first touched the object: until then only the robot moves, and it moves as in the nominal
@@ -367,7 +376,11 @@ def verify_motions(
         result.variants.append({"name": variant.name, "success": run.success, "reason": run.reason})
         if not run.success:
             result.success, result.reason = False, f"with {variant.name}: {run.reason}"
-            break
+            return result
+    run, _ = _execute(robot, hand_map, obj, scene, motions, closed, efforts, SOLVER_DEFAULTS, None, resume)
+    result.variants.append(
+        {"name": SOLVER_DEFAULTS.name, "success": run.success, "reason": run.reason, "required": False, "lifted_m": run.lifted_m}
+    )
     return result
 
 

@@ -418,12 +418,21 @@ def _verified_line(verification, grasp) -> str:
     elif grasp.grasp_hand.efforts:
         squeeze = f", flexing at up to {max(grasp.grasp_hand.efforts):g} N m a joint"
     quality = physics.grasp_quality
-    variants = f"; held under the stress variants too ({'; '.join(v.name for v in physics.variants)})" if physics.variants else ""
+    required = [v.name for v in physics.variants if v.required]
+    variants = f"; held under the stress variants too ({'; '.join(required)})" if required else ""
+    variants += "".join(f"; {_unrequired_words(v)}" for v in physics.variants if not v.required)
     weight = f", {quality.grip_words()}" if quality.grip_words() else ""
     return (
         f"checked: collision-free{clearance}; executed in physics{lifted}{squeeze}, {quality.contacts} contact points, "
         f"epsilon {quality.epsilon:.3f}{weight}{variants}"
     )
+
+
+def _unrequired_words(variant) -> str:
+    """How the grasp fared under a variant the planner does not require, for people."""
+    if variant.success:
+        return f"under {variant.name} it holds as well (not required)"
+    return f"under {variant.name} it fails, not required: {variant.reason}"
 
 
 def summary_lines(t: Teaching) -> list[str]:

@@ -29,7 +29,7 @@ from lfo.skill.simulate import (
     simulate_motions,
     solver_settings,
 )
-from lfo.skill.teach import Teacher
+from lfo.skill.teach import Teacher, summary_lines
 from lfo.skill.world import SkillWorld, object_primitives
 from robots.model import load_robot
 
@@ -233,10 +233,13 @@ def test_a_feasible_plan_says_whether_it_also_holds_with_mujocos_defaults_withou
     defaults throughout (pyramidal friction cones at impratio 1, soft point contacts, the stand-in
     at 500 kg/m^3). The Panda's jaws on the chip can's top lift it 8 cm there too. The Allegro's
     pinch of the banana stays on the table, its friction creeping. Both plans are feasible."""
-    can = teacher.teach(None, "Pick up the chip can", "panda", default_scene(), grasp_type="sphere_4_finger").record
-    banana = teacher.teach(None, "Pick up the banana", "ur5_allegro", default_scene(), grasp_type="tripod").record
-    for record, holds in ((can, True), (banana, False)):
+    can = teacher.teach(None, "Pick up the chip can", "panda", default_scene(), grasp_type="sphere_4_finger")
+    banana = teacher.teach(None, "Pick up the banana", "ur5_allegro", default_scene(), grasp_type="tripod")
+    for taught, holds in ((can, True), (banana, False)):
+        record = taught.record
         assert record.feasible
+        said = "held with" if holds else "not held with"
+        assert any(f"{said} {SOLVER_DEFAULTS.name} (not required)" in line for line in summary_lines(taught))
         last = record.verification.physics.variants[-1]
         assert (last.name, last.required, last.success) == (SOLVER_DEFAULTS.name, False, holds), last
         assert (last.lifted_m >= LIFT) == holds, last.lifted_m

@@ -431,8 +431,8 @@ def _verified_line(verification, grasp) -> str:
 def _unrequired_words(variant) -> str:
     """How the grasp fared under a variant the planner does not require, for people."""
     if variant.success:
-        return f"under {variant.name} it holds as well (not required)"
-    return f"under {variant.name} it fails, not required: {variant.reason}"
+        return f"held with {variant.name} too (not required)"
+    return f"not held with {variant.name} (not required): {variant.reason}"
 
 
 def summary_lines(t: Teaching) -> list[str]:

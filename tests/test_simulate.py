@@ -238,7 +238,7 @@ def test_a_feasible_plan_says_whether_it_also_holds_with_mujocos_defaults_withou
     for taught, holds in ((can, True), (banana, False)):
         record = taught.record
         assert record.feasible
-        said = "held with" if holds else "not held with"
+        said = "also held with" if holds else "not held with"
         assert any(f"{said} {SOLVER_DEFAULTS.name} (not required)" in line for line in summary_lines(taught))
         last = record.verification.physics.variants[-1]
         assert (last.name, last.required, last.success) == (SOLVER_DEFAULTS.name, False, holds), last

@@ -431,7 +431,7 @@ def _verified_line(verification, grasp) -> str:
 def _unrequired_words(variant) -> str:
     """How the grasp fared under a variant the planner does not require, for people."""
     if variant.success:
-        return f"held with {variant.name} too (not required)"
+        return f"also held with {variant.name} (not required)"
     return f"not held with {variant.name} (not required): {variant.reason}"
 
 

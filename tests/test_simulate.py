@@ -147,7 +147,7 @@ def test_fingertips_pressing_on_a_thin_handle_are_refused_saying_so(teacher):
     assert reason.startswith("in physics, PICK: the object rose") and "press on it from above" in reason, reason
 
 
-def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
+def test_contacts_push_up_only_from_below_or_the_sides():
     """:func:`can_push_up` on contacts set by hand: a pinch across an object (normals level)
     can lift it with friction 1; fingertips pressing down 50 deg from level cannot."""
     import lfo.skill.simulate as simulate_module
@@ -155,11 +155,11 @@ def test_contacts_push_up_only_from_below_or_the_sides(monkeypatch):
     def contacts(normals):
         out = []
         for n in map(np.asarray, normals):
-            tangents = np.linalg.svd(np.atleast_2d(n))[2][1:]  # two unit vectors across the normal
-            out.append(("tip", np.zeros(3), n / np.linalg.norm(n), *tangents))
+            n = n / np.linalg.norm(n)
+            t1, t2 = np.linalg.svd(np.atleast_2d(n))[2][1:]  # two unit vectors across the normal
+            out.append(("tip", np.zeros(3), n, simulate_module._cone_edges(n, t1, t2, 8), 1.0))
         return out
 
-    monkeypatch.setattr(simulate_module, "_hand_contacts", iter)
     assert simulate_module.can_push_up(contacts([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]))
     down = [[0.0, 0.64, -0.77], [0.0, -0.34, -0.94]]  # the fork's two fingertips, measured
     assert not simulate_module.can_push_up(contacts(down))

@@ -677,8 +677,9 @@ class _Run:
         problem = None
         if kind is Skill.GRASP:
             self._watch(0.2)
-            self.quality = grasp_quality(p)
-            self.pushes_up = can_push_up(p)
+            cones = contact_cones(p)
+            self.quality = grasp_quality(p, cones)
+            self.pushes_up = can_push_up(cones)
             checks["contact_links"] = len(self.quality["links"])
             # how far closing the hand pushed the object: what a carry to a destination misses by
             checks["pushed_by_grasp_m"] = round(float(np.linalg.norm(p.object_pose().translation - self.start.translation)), 4)
@@ -799,18 +800,24 @@ def _cone_edges(normal, t1, t2, edges: int) -> list[np.ndarray]:
     return out
 
 
-def grasp_quality(physics: PhysicsScene, edges: int = 8) -> dict:
-    """The grasp as it is in the simulation now: how many contact points the hand's contact
-    links make with the object, which links, and the Ferrari-Canny epsilon, the radius of the
-    largest wrench ball inside the convex hull of the contact wrenches (unit normal forces,
-    friction cones of :data:`FRICTION` linearised with ``edges`` edges, torques over the
-    object's radius); 0 when the contacts cannot resist every wrench; and the grip against the
-    least that holds the object's weight there (:func:`weight_grip`)."""
+def contact_cones(physics: PhysicsScene, edges: int = 8) -> list[tuple]:
+    """(link, position, normal, the friction cone's unit edge forces, normal force in N) of each
+    contact of the hand's contact links on the object now (:func:`_hand_contacts`), the cone of
+    :data:`FRICTION` linearised with ``edges`` edges."""
+    return [(link, position, normal, _cone_edges(normal, t1, t2, edges), pressed) for link, position, normal, t1, t2, pressed in _hand_contacts(physics)]
+
+
+def grasp_quality(physics: PhysicsScene, cones: list[tuple]) -> dict:
+    """The grasp as it is in the simulation now, at its :func:`contact_cones`: how many contact
+    points the hand's contact links make with the object, which links, and the Ferrari-Canny
+    epsilon, the radius of the largest wrench ball inside the convex hull of the contact wrenches
+    (unit normal forces along the cones' edges, torques over the object's radius); 0 when the
+    contacts cannot resist every wrench; and the grip against the least that holds the object's
+    weight there (:func:`weight_grip`)."""
     from scipy.spatial import ConvexHull, QhullError
 
     centre = physics.data.xipos[physics.object_body]
     radius = max(float(np.max(physics.model.geom_rbound[physics.model.geom_bodyid == physics.object_body])), 1e-3)
-    cones = [(link, position, normal, _cone_edges(normal, t1, t2, edges), pressed) for link, position, normal, t1, t2, pressed in _hand_contacts(physics)]
     wrenches = [np.concatenate([force, np.cross(position - centre, force) / radius]) for _, position, _, cone, _ in cones for force in cone]
     epsilon = 0.0
     if len(wrenches) > 6:
@@ -834,8 +841,8 @@ def weight_grip(physics: PhysicsScene, cones) -> tuple[float, float | None]:
     """(the grip: the sum of the normal forces the hand's contact links press the object with
     now, N; the least such sum with which those contacts could hold the object's weight still,
     N, or None when no grip there can). ``cones``: (link, position, normal, friction cone edges
-    (:func:`_cone_edges`), normal force) of each hand contact on the object, as
-    :func:`grasp_quality` gathers them. The second is a linear programme over the contacts as
+    (:func:`_cone_edges`), normal force) of each hand contact on the object
+    (:func:`contact_cones`). The second is a linear programme over the contacts as
     point contacts (no torsional friction) within their linearised friction cones: their forces
     must balance the weight and its torque about the centre of mass. A grip under it cannot hold
     the object at those contacts, whatever the dynamics (it may still settle into others that
@@ -858,13 +865,13 @@ def weight_grip(physics: PhysicsScene, cones) -> tuple[float, float | None]:
     return grip, (float(result.fun) if result.status == 0 else None)
 
 
-def can_push_up(physics: PhysicsScene, edges: int = 8) -> bool:
-    """Whether the hand's contacts on the object now can, inside their friction cones, push it
-    straight up (what lifting it against its weight needs; torques aside). False for fingertips
-    that press on the object's top."""
+def can_push_up(cones: list[tuple]) -> bool:
+    """Whether the hand's contacts on the object (:func:`contact_cones`) can, inside their
+    friction cones, push it straight up (what lifting it against its weight needs; torques
+    aside). False for fingertips that press on the object's top."""
     from scipy.optimize import nnls
 
-    forces = [f for _, _, n, t1, t2, *_ in _hand_contacts(physics) for f in _cone_edges(n, t1, t2, edges)]
+    forces = [edge for _, _, _, cone, _ in cones for edge in cone]
     if not forces:
         return False
     _, residual = nnls(np.asarray(forces).T, np.array([0.0, 0.0, 1.0]))

@@ -9,7 +9,8 @@ Part 1, the default scene (the object 0.5 m in front, upright), every (object, g
 pair of the affordance support, planned for a pick: how many are reached and collision-free
 along every path (the planner with ``physics=False``), and how many also lift in MuJoCo
 physics under the nominal model and every stress variant (the planner as ``lfo check-map``
-runs it), per grasp type; and how many of the kinematic planner's plans lift in the nominal
+runs it), per grasp type, and how many of those also pass the check's unrequired run with
+MuJoCo's defaults throughout; and how many of the kinematic planner's plans lift in the nominal
 model, and also under the stress variants (point contacts; soft point contacts with the stand-in
 at 500 kg/m^3).
 
@@ -34,7 +35,8 @@ place to the scene's default spot, and counts those that succeed in physics, tho
 whose carry was aimed for where the grasp left the object in the hand, and the median miss.
 
 Seconds per pair are medians: planning without physics, one nominal simulation, and the whole
-physics check of a plan (nominal, then the stress variants when it succeeds).
+physics check of a plan (nominal, then the stress variants when it succeeds, then the run with
+MuJoCo's defaults when they do).
 """
 
 from __future__ import annotations
@@ -64,10 +66,10 @@ def _pairs(db, catalog) -> list[tuple[str, str]]:
     return [(key, grasp) for key in db.keys() if key in catalog for grasp in db.entries[key].support]
 
 
-def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict | None = None) -> tuple[bool, bool]:
-    """(lifted in the nominal model, lifted under every stress variant too) for a kinematic
-    ``plan``; the seconds of one nominal run and of the whole check go to ``seconds``, the name
-    of the variant it first fails under to ``failed_under`` (a count)."""
+def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict | None = None):
+    """(lifted in the nominal model, the whole check's :class:`lfo.skill.simulate.Simulation`) for
+    a kinematic ``plan``; the seconds of one nominal run and of the whole check go to ``seconds``,
+    the name of the stress variant it first fails under to ``failed_under`` (a count)."""
     from lfo.skill.plan import _simulate, motions
     from lfo.skill.simulate import simulate_motions
 
@@ -77,9 +79,15 @@ def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict 
     t = time.perf_counter()
     verified = _simulate(robot, hand_map, obj, scene, plan.steps, plan.hand_closed, plan.hand_efforts)
     seconds["check"].append(time.perf_counter() - t)
-    if failed_under is not None and verified.variants and not verified.variants[-1]["success"]:
-        failed_under[verified.variants[-1]["name"]] += 1
-    return nominal.success, verified.success
+    required = [v for v in verified.variants if v.get("required", True)]
+    if failed_under is not None and required and not required[-1]["success"]:
+        failed_under[required[-1]["name"]] += 1
+    return nominal.success, verified
+
+
+def _holds_with_defaults(simulation) -> bool:
+    """Whether a successful physics check also passed its unrequired run with MuJoCo's defaults."""
+    return any(not v.get("required", True) and v["success"] for v in simulation.variants)
 
 
 def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
@@ -87,7 +95,7 @@ def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
     from lfo.skill.scene import default_scene
 
     robot, hand_map, catalog, db = _setup(robot_name)
-    per_type = defaultdict(lambda: [0, 0, 0])
+    per_type = defaultdict(lambda: [0, 0, 0, 0])
     seconds = {"plan": [], "simulate": [], "check": []}
     first = [0, 0]  # of the kinematic plans: lifted in the nominal model, also under the stress variants
     failed_under = defaultdict(int)  # of those lifted in the nominal model: the variant each first fails under
@@ -95,17 +103,20 @@ def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
         t = time.perf_counter()
         kinematic = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick", physics=False)
         seconds["plan"].append(time.perf_counter() - t)
-        lifted = False
+        kept = None  # the successful physics check of the plan the full planner keeps
         if kinematic.feasible:
             nominal, verified = _check(robot, hand_map, catalog[key], default_scene(), kinematic, seconds, failed_under)
             first[0] += nominal
-            first[1] += verified
-            # the full planner simulates further candidates when the first one does not hold
-            lifted = verified or plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick").feasible
+            first[1] += verified.success
+            kept = verified if verified.success else None
+            if kept is None:  # the full planner simulates further candidates and squeezes when the first does not hold
+                full = plan_skill(robot, hand_map, catalog[key], default_scene(), grasp, "pick")
+                kept = full.simulation if full.feasible else None
         counts = per_type[grasp]
         counts[0] += 1
         counts[1] += kinematic.feasible
-        counts[2] += lifted
+        counts[2] += kept is not None
+        counts[3] += kept is not None and _holds_with_defaults(kept)
     rows = [(g, *c) for g, c in sorted(per_type.items())]
     return rows, seconds, first, dict(failed_under)
 
@@ -133,7 +144,7 @@ def random_placements(robot_name: str, n: int, seed: int) -> dict:
             kinematic_ok += 1
             nominal, verified = _check(robot, hand_map, catalog[key], scene, kinematic, seconds, failed_under)
             nominal_ok += nominal
-            verified_ok += verified
+            verified_ok += verified.success
         planner_ok += plan_skill(robot, hand_map, catalog[key], scene, grasp, "pick").feasible
     return {
         "placements": n,
@@ -260,12 +271,15 @@ def main() -> None:
         return
     for name in args.robots.split(","):
         rows, seconds, first, failed_under = default_scene_table(name)
-        print(f"\n{name}, default scene, pick: pairs, reached and collision-free, also lifted in physics (every variant)")
-        print(f"{'grasp type':20s} {'pairs':>5s} {'clear':>6s} {'lifted':>7s}")
-        for grasp, pairs, clear, lifted in rows:
-            print(f"{grasp:20s} {pairs:5d} {clear:6d} {lifted:7d}")
-        total = [sum(r[i] for r in rows) for i in (1, 2, 3)]
-        print(f"{'all':20s} {total[0]:5d} {total[1]:6d} {total[2]:7d}")
+        print(
+            f"\n{name}, default scene, pick: pairs, reached and collision-free, also lifted in physics (every required "
+            "variant), of those also passing with MuJoCo's defaults throughout (not required)"
+        )
+        print(f"{'grasp type':20s} {'pairs':>5s} {'clear':>6s} {'lifted':>7s} {'defaults':>9s}")
+        for grasp, pairs, clear, lifted, defaults in rows:
+            print(f"{grasp:20s} {pairs:5d} {clear:6d} {lifted:7d} {defaults:9d}")
+        total = [sum(r[i] for r in rows) for i in (1, 2, 3, 4)]
+        print(f"{'all':20s} {total[0]:5d} {total[1]:6d} {total[2]:7d} {total[3]:9d}")
         print(f"the kinematic planner's {total[1]} plans: {first[0]} lift in the nominal model, {first[1]} also under the stress variants")
         for variant, count in failed_under.items():
             print(f"  {count} of them fail first with {variant}")

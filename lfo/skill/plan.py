@@ -269,13 +269,13 @@ def plan_skill(
             continue
         for trial in trials:
             steps = [_grasp_step(trial)] + manipulation(goals, trial, scene.pose.translation, destination, base)
-            failure, where = _execute(robot, world, candidate.rank, steps, hand_open, hand_closed, backend)
+            failure, where = _execute(world, candidate.rank, steps, hand_open, hand_closed, backend)
             if failure is None:
                 _time(robot, steps)
                 plan.clearance = world.last_clearance
                 if physics:
                     carry = partial(_carried_from, goals, trial, destination, base)
-                    steps, failure = _verify(plan, robot, hand_map, obj, world, candidate.rank, steps, carry, hand_open, efforts, backend)
+                    steps, failure = _verify(plan, world, candidate.rank, steps, carry, hand_open, efforts, backend)
                     simulated += 1
             if failure is None:
                 plan.feasible, plan.candidate, plan.steps, plan.hand_closed = True, trial, steps, hand_closed
@@ -442,14 +442,14 @@ def _simulate_squeezes(robot, hand_map, obj, scene, steps, hand_closed, efforts)
     return first, efforts
 
 
-def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, steps, carry, hand_open, efforts, backend):
+def _verify(plan: Plan, world: SkillWorld, rank: int, steps, carry, hand_open, efforts, backend):
     """Execute the planned ``steps`` in physics (:func:`_simulate_squeezes`; the outcome and the
     squeeze go into ``plan``): (the steps, None) when it succeeds, else (the steps, a
     :class:`Stop` saying why not). Where the grasp held but moved the object in the hand, so
     that it missed its destination, the carry is planned once more from where the physics left the
     object in the hand (``carry(position)``: the steps for the object at ``position``, m, base
     frame) and kept, flagged, when that execution succeeds."""
-    scene, closed = world.scene, plan.hand_closed
+    robot, hand_map, obj, scene, closed = world.robot, world.hand_map, world.obj, world.scene, plan.hand_closed
     plan.simulation, plan.hand_efforts = _simulate_squeezes(robot, hand_map, obj, scene, steps, closed, efforts)
     if plan.simulation.success:
         return steps, None
@@ -457,7 +457,7 @@ def _verify(plan: Plan, robot, hand_map, obj, world: SkillWorld, rank: int, step
     pushed = _pushed_in_hand(plan.simulation, steps, scene)
     if pushed is not None:
         again = carry(scene.pose.translation + pushed)
-        failure, _ = _execute(robot, world, rank, again, hand_open, closed, backend, pushed=pushed)
+        failure, _ = _execute(world, rank, again, hand_open, closed, backend, pushed=pushed)
         if failure is None:
             _time(robot, again)
             simulation, squeeze = _simulate_squeezes(robot, hand_map, obj, scene, again, closed, efforts)
@@ -556,19 +556,21 @@ def _closed(robot, grasp) -> dict[str, float]:
     return {j: closed[j] for j in robot.spec.hand_joints if j in closed}
 
 
-def _execute(robot, world: SkillWorld, rank: int, steps: list[PlannedStep], hand_open, hand_closed, backend, pushed=None):
+def _execute(world: SkillWorld, rank: int, steps: list[PlannedStep], hand_open, hand_closed, backend, pushed=None):
     """Solve the waypoints and the motions between them; fill in each waypoint's ``q`` and ``ik``
     and each step's dense ``path``. (None, None) when all is reached and clear, else (a
     :class:`lfo.skill.paths.Stop` saying why not, the waypoint where it failed).
 
     The pre-grasp is solved from home with seeded restarts and taken only if it and the
     joint-space line from home to it are collision-free; every later waypoint is reached by
-    following the straight (screw) motion to it at 5 mm / 2 degree samples, each checked. The
-    hand closes at the grasp (the object then rides with it, ``pushed`` m from where it stood
-    where given) and opens at the release.
+    following the straight (screw) motion to it at 5 mm / 2 degree samples, each checked, and
+    the joint-space line to it is checked too (:func:`_joint_line`). The hand closes in place at
+    the grasp (the object then rides with it, ``pushed`` m from where it stood where given) and
+    opens at the release.
     """
     from robots.ik import REASON_REJECTED, solve
 
+    robot = world.robot
     home = robot.with_hand(robot.home, hand_open)
 
     def clear_from_home(q: np.ndarray) -> bool:

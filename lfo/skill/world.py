@@ -49,7 +49,7 @@ class SkillWorld:
     """The robot, the table and the object of one scene, checked phase by phase."""
 
     def __init__(self, robot, hand_map, obj, scene):
-        self.robot, self.scene = robot, scene
+        self.robot, self.hand_map, self.obj, self.scene = robot, hand_map, obj, scene
         obstacle = Obstacle(OBJECT, object_primitives(obj), scene.pose, movable=True)
         self.world = collision_world(robot, [table_obstacle(scene), obstacle, *scene_obstacles(scene)])
         links = set(self.world.links)

@@ -79,15 +79,10 @@ def _check(robot, hand_map, obj, scene, plan, seconds: dict, failed_under: dict 
     t = time.perf_counter()
     verified = _simulate(robot, hand_map, obj, scene, plan.steps, plan.hand_closed, plan.hand_efforts)
     seconds["check"].append(time.perf_counter() - t)
-    required = [v for v in verified.variants if v.get("required", True)]
+    required = [v for v in verified.variants if v is not verified.solver_defaults]
     if failed_under is not None and required and not required[-1]["success"]:
         failed_under[required[-1]["name"]] += 1
     return nominal.success, verified
-
-
-def _holds_with_defaults(simulation) -> bool:
-    """Whether a successful physics check also passed its unrequired run with MuJoCo's defaults."""
-    return any(not v.get("required", True) and v["success"] for v in simulation.variants)
 
 
 def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
@@ -116,7 +111,7 @@ def default_scene_table(robot_name: str) -> tuple[list, dict, list, dict]:
         counts[0] += 1
         counts[1] += kinematic.feasible
         counts[2] += kept is not None
-        counts[3] += kept is not None and _holds_with_defaults(kept)
+        counts[3] += kept is not None and (kept.solver_defaults or {}).get("success", False)
     rows = [(g, *c) for g, c in sorted(per_type.items())]
     return rows, seconds, first, dict(failed_under)
 

@@ -594,14 +594,18 @@ def _squeeze(robot, efforts: dict | None) -> str:
     return f"{efforts[joint]:g} {'N' if robot.is_prismatic(joint) else 'N m'}"
 
 
+_PHYSICS_COLUMNS = (
+    "lifted_m", "contact_points", "epsilon", "grip_n", "weight_grip_n", "holds_with_mujoco_defaults", "lifted_with_mujoco_defaults_m"
+)
+
+
 def _physics_columns(plan) -> dict:
     """check-map's physics columns of a plan: lifted (m), grasp quality, or None when not simulated."""
     sim = plan.simulation if plan.feasible else None
     if sim is None:
         return dict.fromkeys(_PHYSICS_COLUMNS)
     quality = sim.grasp_quality
-    # not required of a feasible plan: the run with MuJoCo's defaults (lfo.skill.simulate.SOLVER_DEFAULTS)
-    defaults = next((v for v in sim.variants if not v.get("required", True)), {})
+    defaults = sim.solver_defaults or {}  # not required of a feasible plan
     return {
         "lifted_m": sim.lifted_m,
         "contact_points": quality["contacts"],
@@ -611,11 +615,6 @@ def _physics_columns(plan) -> dict:
         "holds_with_mujoco_defaults": defaults.get("success"),
         "lifted_with_mujoco_defaults_m": defaults.get("lifted_m"),
     }
-
-
-_PHYSICS_COLUMNS = (
-    "lifted_m", "contact_points", "epsilon", "grip_n", "weight_grip_n", "holds_with_mujoco_defaults", "lifted_with_mujoco_defaults_m"
-)
 
 
 def _contact_sheet(robot, rows, plans, path, size: int = 160, columns: int = 8) -> None:

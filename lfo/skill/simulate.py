@@ -140,6 +140,11 @@ class Simulation:
     variants: list[dict] = field(default_factory=list)
 
     @property
+    def solver_defaults(self) -> dict | None:
+        """The unrequired run with :data:`SOLVER_DEFAULTS` ({name, success, reason, required, lifted_m}), or None where it did not run."""
+        return next((v for v in self.variants if not v.get("required", True)), None)
+
+    @property
     def lifted_m(self) -> float | None:
         """How far the first PICK step lifted the object (m); None without one."""
         return next((s.checks.get("lifted_m") for s in self.steps if s.skill == Skill.PICK.value), None)

@@ -54,6 +54,7 @@ class SkillWorld:
         self.world = collision_world(robot, [table_obstacle(scene), obstacle, *scene_obstacles(scene)])
         links = set(self.world.links)
         self.contact_links = sorted(set(hand_map.contact_links) & links) or _moved_by_hand(robot, links, robot.spec.hand_joints)
+        self._contact_set = frozenset(self.contact_links)
         holding = [(link, OBJECT) for link in self.contact_links]
         self._holding = tuple(holding + [(a, b) for a in self.contact_links for b in self.contact_links if a < b])
         self.fingers = _fingers(robot, hand_map, links)
@@ -100,7 +101,7 @@ class SkillWorld:
 
     def _hand_on_object(self, contact) -> bool:
         """Whether ``contact`` (a :class:`robots.collision.Contact`) pairs one of the hand's contact links with the object."""
-        return OBJECT in (contact.first, contact.second) and {contact.first, contact.second} - {OBJECT} <= set(self.contact_links)
+        return OBJECT in (contact.first, contact.second) and {contact.first, contact.second} - {OBJECT} <= self._contact_set
 
     def holding(self, q: np.ndarray, grip: pin.SE3) -> Clearance:
         """The hand holds the object (``grip``: the object frame in the tool frame)."""
